@@ -1,0 +1,112 @@
+cmake_minimum_required(VERSION 3.22)
+project(glidetrack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GLIDETRACK_WERROR "Treat compiler warnings as errors" OFF)
+option(GLIDETRACK_BUILD_TESTS "Build the unit tests" ON)
+option(GLIDETRACK_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(GLIDETRACK_BUILD_EXAMPLES "Build the self-checking examples" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+set(GLIDETRACK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(GLIDETRACK_WERROR)
+  list(APPEND GLIDETRACK_WARNINGS -Werror)
+endif()
+
+# Every source under src/ except the CLI belongs to the library.
+file(GLOB_RECURSE GLIDETRACK_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER GLIDETRACK_LIB_SOURCES EXCLUDE REGEX "/src/app/")
+add_library(glidetrack ${GLIDETRACK_LIB_SOURCES})
+add_library(glidetrack::glidetrack ALIAS glidetrack)
+target_include_directories(glidetrack PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(glidetrack PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Threads)
+target_compile_options(glidetrack PRIVATE ${GLIDETRACK_WARNINGS})
+target_compile_definitions(glidetrack PRIVATE GLIDETRACK_VERSION="${PROJECT_VERSION}")
+set_target_properties(glidetrack PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB_RECURSE GLIDETRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
+add_executable(glidetrack_cli ${GLIDETRACK_APP_SOURCES})
+set_target_properties(glidetrack_cli PROPERTIES OUTPUT_NAME glidetrack)
+target_link_libraries(glidetrack_cli PRIVATE glidetrack::glidetrack CLI11::CLI11 yaml-cpp Threads::Threads)
+target_compile_options(glidetrack_cli PRIVATE ${GLIDETRACK_WARNINGS})
+target_compile_definitions(glidetrack_cli PRIVATE
+  GLIDETRACK_VERSION="${PROJECT_VERSION}"
+  GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(GLIDETRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One test executable per folder under tests/, so each area builds and runs on its own.
+  file(GLOB GLIDETRACK_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*)
+  foreach(dir ${GLIDETRACK_TEST_DIRS})
+    if(IS_DIRECTORY ${dir})
+      get_filename_component(area ${dir} NAME)
+      file(GLOB area_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+      if(area_sources)
+        add_executable(test_${area} ${area_sources})
+        target_include_directories(test_${area} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+        target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp GTest::gtest GTest::gtest_main Threads::Threads)
+        target_compile_options(test_${area} PRIVATE ${GLIDETRACK_WARNINGS})
+        target_compile_definitions(test_${area} PRIVATE
+          GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+          GLIDETRACK_CLI="$<TARGET_FILE:glidetrack_cli>")
+        add_dependencies(test_${area} glidetrack_cli)
+        gtest_discover_tests(test_${area} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+      endif()
+    endif()
+  endforeach()
+endif()
+
+if(GLIDETRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB GLIDETRACK_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp)
+  if(GLIDETRACK_BENCH_SOURCES)
+    add_executable(glidetrack_bench ${GLIDETRACK_BENCH_SOURCES})
+    target_link_libraries(glidetrack_bench PRIVATE glidetrack::glidetrack benchmark::benchmark Threads::Threads)
+    target_compile_definitions(glidetrack_bench PRIVATE GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endif()
+
+if(GLIDETRACK_BUILD_EXAMPLES)
+  file(GLOB GLIDETRACK_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+  foreach(example ${GLIDETRACK_EXAMPLE_SOURCES})
+    get_filename_component(name ${example} NAME_WE)
+    add_executable(example_${name} ${example})
+    target_link_libraries(example_${name} PRIVATE glidetrack::glidetrack)
+    target_compile_options(example_${name} PRIVATE ${GLIDETRACK_WARNINGS})
+    target_compile_definitions(example_${name} PRIVATE GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    if(GLIDETRACK_BUILD_TESTS)
+      add_test(NAME example.${name} COMMAND example_${name})
+    endif()
+  endforeach()
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS glidetrack EXPORT glidetrackTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glidetrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glidetrack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT glidetrackTargets NAMESPACE glidetrack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glidetrack)
+configure_package_config_file(cmake/glidetrackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glidetrack)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glidetrack)

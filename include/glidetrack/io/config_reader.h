@@ -1,0 +1,104 @@
+// Strict reading of YAML configuration files (scenarios, vehicles, studies, presets).
+// Every value is read through a ConfigNode, which knows its file, key path and line.
+// A missing key, a key of the wrong type, a value out of range or a key nobody read
+// raises ConfigError, whose message names all four:
+//   config/scenarios/x.yaml:12: initial_state.steady_glide.m0: expected a number in [-0.1, 0.1], got 'abc'
+// The CLI maps ConfigError to exit code 2.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace glidetrack {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, std::string key_path, std::string what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  ///< 1-based; 0 when unknown
+  const std::string& key_path() const { return key_path_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_path_;
+};
+
+/// A view of one YAML node. Reading a key marks it used; finish() rejects unused keys.
+class ConfigNode {
+ public:
+  /// Loads a file. Throws ConfigError (with the parser's line) on a syntax error or a missing file.
+  static ConfigNode load_file(const std::string& path);
+  /// Parses text; `name` stands in for the file name in messages.
+  static ConfigNode parse(const std::string& text, const std::string& name);
+
+  ConfigNode(const ConfigNode&);
+  ConfigNode& operator=(const ConfigNode&);
+  ~ConfigNode();
+
+  const std::string& file() const;
+  const std::string& path() const;  ///< dotted key path, e.g. "controller.gains.k1" or "inputs[2].t"
+  int line() const;                 ///< 1-based line of this node
+  /// Directory of the file, for resolving relative paths; "." for parsed text.
+  std::string directory() const;
+  /// Resolves a path written in this file relative to the file's directory.
+  std::string resolve_path(const std::string& relative) const;
+
+  bool is_map() const;
+  bool is_sequence() const;
+  bool is_scalar() const;
+  bool has(const std::string& key) const;
+
+  /// Child of a map; ConfigError if missing.
+  ConfigNode at(const std::string& key) const;
+  /// Elements of a sequence; ConfigError if this is not a sequence.
+  std::vector<ConfigNode> elements() const;
+  /// Keys of a map, in file order (all marked used).
+  std::vector<std::string> keys() const;
+
+  // Scalars of this node.
+  double as_double() const;      ///< finite number
+  long as_int() const;
+  bool as_bool() const;
+  std::string as_string() const;
+
+  // Typed reads of a required key; ConfigError if missing or of the wrong type.
+  double get_double(const std::string& key) const;
+  /// A number in [lo, hi].
+  double get_double(const std::string& key, double lo, double hi) const;
+  double get_positive(const std::string& key) const;      ///< finite and > 0
+  double get_non_negative(const std::string& key) const;  ///< finite and >= 0
+  long get_int(const std::string& key) const;
+  bool get_bool(const std::string& key) const;
+  std::string get_string(const std::string& key) const;
+  /// One of the allowed strings.
+  std::string get_choice(const std::string& key, const std::vector<std::string>& allowed) const;
+  /// A sequence of exactly n numbers.
+  std::vector<double> get_vector(const std::string& key, std::size_t n) const;
+  Eigen::Vector3d get_vector3(const std::string& key) const;
+
+  // Optional keys: the default when absent, otherwise as the required form.
+  double get_double_or(const std::string& key, double fallback) const;
+  long get_int_or(const std::string& key, long fallback) const;
+  bool get_bool_or(const std::string& key, bool fallback) const;
+  std::string get_string_or(const std::string& key, const std::string& fallback) const;
+
+  /// ConfigError if this map has keys that were never read.
+  void finish() const;
+  /// ConfigError at this node with the given expectation, e.g. fail("expected min < max").
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  struct Impl;
+  explicit ConfigNode(std::shared_ptr<Impl> impl);
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace glidetrack

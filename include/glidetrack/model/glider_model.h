@@ -1,0 +1,48 @@
+// The 6-DOF gliding robotic fish model of Eq. (2), with the input structure of Eq. (5).
+// The model is immutable: it holds parameters only, and every method is const,
+// so one model can serve many threads.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "glidetrack/model/hydrodynamics.h"
+#include "glidetrack/model/state.h"
+#include "glidetrack/model/vehicle_params.h"
+
+namespace glidetrack {
+
+/// Accelerations written as affine in the input features w = [m0, rp1, delta, delta^2]
+/// (Eq. 5): [v_dot; w_dot] = drift + B * w.
+struct InputAffineAccel {
+  Eigen::Matrix<double, 6, 1> drift;
+  Eigen::Matrix<double, 6, 4> B;
+};
+
+class GliderModel {
+ public:
+  /// Validates the parameters (throws std::invalid_argument on bad values).
+  explicit GliderModel(const VehicleParams& params);
+
+  const VehicleParams& params() const { return params_; }
+
+  /// State derivative dX/dt of Eq. (2) for state x and input u. Allocates nothing.
+  void derivative(const Vector12& x, const Input& u, Vector12& dxdt) const;
+  Vector12 derivative(const State& s, const Input& u) const;
+
+  /// The body-frame accelerations [v_dot; w_dot] split as in Eq. (5). Exact:
+  /// drift + B*[m0, rp1, delta, delta^2] equals the accelerations of derivative().
+  InputAffineAccel input_affine(const Vector12& x) const;
+
+  /// Hydrodynamic loads acting at state x with tail angle delta.
+  HydroLoads loads(const Vector12& x, double delta) const;
+
+ private:
+  VehicleParams params_;
+  Eigen::Vector3d M_;     // diag(M)
+  Eigen::Vector3d Minv_;  // diag(M)^-1
+  Eigen::Vector3d J_;     // diag(J)
+  Eigen::Vector3d Jinv_;  // diag(J)^-1
+};
+
+}  // namespace glidetrack

@@ -1,0 +1,34 @@
+// Hydrodynamic forces and moments of Eq. (4), and the flow angles of Sec. 2.1.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "glidetrack/model/vehicle_params.h"
+
+namespace glidetrack {
+
+/// Flow angles of the body velocity v_B.
+struct FlowAngles {
+  double V = 0.0;      ///< speed |v_B| [m/s]
+  double alpha = 0.0;  ///< angle of attack atan2(v3, v1) [rad]
+  double beta = 0.0;   ///< sideslip asin(v2 / V) [rad]; 0 when V = 0
+};
+
+/// Flow angles; at V = 0 the angles are 0 (no NaN).
+FlowAngles flow_angles(const Eigen::Vector3d& v_B);
+
+/// Forces and moments in the velocity frame, as named in Eq. (4).
+struct HydroLoads {
+  double D = 0.0, Fs = 0.0, L = 0.0;    ///< drag, side force, lift [N]
+  double M1 = 0.0, M2 = 0.0, M3 = 0.0;  ///< roll, pitch, yaw moments [N m]
+};
+
+/// Eq. (4) for given flow state, tail angle delta [rad] and body rates w_B [rad/s].
+HydroLoads hydro_loads(const HydroCoefficients& c, double rho, double S, const FlowAngles& flow,
+                       double delta, const Eigen::Vector3d& w_B);
+
+/// Dimensionless/length coefficients of Eq. (20) (loads divided by 0.5*rho*V^2*S).
+HydroLoads hydro_coefficients(const HydroCoefficients& c, double alpha, double beta, double delta,
+                              const Eigen::Vector3d& w_B);
+
+}  // namespace glidetrack

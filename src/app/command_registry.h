@@ -1,0 +1,33 @@
+// Sub-commands of the glidetrack CLI register themselves here, one file each.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace glidetrack::app {
+
+/// Exit codes shared by every sub-command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   ///< the run itself failed (e.g. non-finite state)
+inline constexpr int kExitBadInput = 2;  ///< a bad scenario, parameter file or argument
+
+/// A sub-command adds itself to the app and returns the action to run when selected.
+using CommandSetup = std::function<std::function<int()>(CLI::App& app)>;
+
+struct CommandEntry {
+  std::string name;
+  CommandSetup setup;
+};
+
+std::vector<CommandEntry>& command_registry();
+
+/// Registers a sub-command at static-initialisation time.
+struct RegisterCommand {
+  RegisterCommand(std::string name, CommandSetup setup) {
+    command_registry().push_back({std::move(name), std::move(setup)});
+  }
+};
+
+}  // namespace glidetrack::app

@@ -1,0 +1,45 @@
+// glidetrack command-line interface. Each sub-command lives in its own file and
+// registers itself through command_registry.h.
+#include <algorithm>
+#include <exception>
+#include <iostream>
+
+#include "command_registry.h"
+
+namespace glidetrack::app {
+std::vector<CommandEntry>& command_registry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+}  // namespace glidetrack::app
+
+int main(int argc, char** argv) {
+  using namespace glidetrack::app;
+  CLI::App app{"glidetrack: trajectory tracking for underwater gliding robots"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", GLIDETRACK_VERSION);
+  auto& registry = command_registry();
+  std::sort(registry.begin(), registry.end(),
+            [](const CommandEntry& a, const CommandEntry& b) { return a.name < b.name; });
+  std::vector<std::function<int()>> actions;
+  for (const auto& entry : registry) {
+    actions.push_back(entry.setup(app));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    if (app.got_subcommand(registry[i].name)) {
+      try {
+        return actions[i]();
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitFailure;
+      }
+    }
+  }
+  return kExitBadInput;
+}
