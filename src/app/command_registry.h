@@ -23,6 +23,9 @@ struct CommandEntry {
 
 std::vector<CommandEntry>& command_registry();
 
+/// The process's command line (argv), recorded by main() for run.json.
+const std::vector<std::string>& command_line();
+
 /// Registers a sub-command at static-initialisation time.
 struct RegisterCommand {
   RegisterCommand(std::string name, CommandSetup setup) {

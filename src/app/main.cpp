@@ -1,20 +1,32 @@
 // glidetrack command-line interface. Each sub-command lives in its own file and
 // registers itself through command_registry.h.
+// Exit codes: 0 ok, 1 the run failed, 2 bad input (a ConfigError or a bad argument).
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "command_registry.h"
+#include "glidetrack/io/config_reader.h"
 
 namespace glidetrack::app {
 std::vector<CommandEntry>& command_registry() {
   static std::vector<CommandEntry> registry;
   return registry;
 }
+
+// The process arguments, for the run records (run.json) written by sub-commands.
+std::vector<std::string>& command_line_storage() {
+  static std::vector<std::string> args;
+  return args;
+}
+const std::vector<std::string>& command_line() { return command_line_storage(); }
 }  // namespace glidetrack::app
 
 int main(int argc, char** argv) {
   using namespace glidetrack::app;
+  command_line_storage().assign(argv, argv + argc);
   CLI::App app{"glidetrack: trajectory tracking for underwater gliding robots"};
   app.require_subcommand(1);
   app.set_version_flag("--version", GLIDETRACK_VERSION);
@@ -29,12 +41,18 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    return code == 0 ? kExitOk : kExitBadInput;
   }
   for (std::size_t i = 0; i < registry.size(); ++i) {
     if (app.got_subcommand(registry[i].name)) {
       try {
         return actions[i]();
+      } catch (const glidetrack::ConfigError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+      } catch (const CLI::ParseError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
       } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
         return kExitFailure;

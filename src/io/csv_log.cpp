@@ -1,5 +1,6 @@
 #include "glidetrack/io/csv_log.h"
 
+#include <charconv>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -31,7 +32,9 @@ void CsvLog::write_row(const double* values, std::size_t n) {
   char* p = line_.data();
   for (std::size_t i = 0; i < n; ++i) {
     if (i) *p++ = ',';
-    p += std::snprintf(p, 26, "%.17g", values[i]);
+    // Shortest representation that round-trips exactly (std::to_chars), so logs are
+    // compact, exact and identical on every run.
+    p = std::to_chars(p, p + 25, values[i]).ptr;
   }
   *p++ = '\n';
   std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);

@@ -1,9 +1,16 @@
 // Strict reading of YAML configuration files (scenarios, vehicles, studies, presets).
 // Every value is read through a ConfigNode, which knows its file, key path and line.
-// A missing key, a key of the wrong type, a value out of range or a key nobody read
-// raises ConfigError, whose message names all four:
+// A missing key, a key of the wrong type, a non-finite number, a value out of range or a
+// key nobody read raises ConfigError, whose message names all four:
 //   config/scenarios/x.yaml:12: initial_state.steady_glide.m0: expected a number in [-0.1, 0.1], got 'abc'
 // The CLI maps ConfigError to exit code 2.
+//
+// Typical use:
+//   const ConfigNode root = ConfigNode::load_file(path);
+//   const double T = root.get_positive("duration");
+//   const ConfigNode integ = root.at("integration");
+//   ...
+//   root.finish();  // rejects every key of the file that no reader asked for
 #pragma once
 
 #include <Eigen/Core>
@@ -12,26 +19,27 @@
 #include <string>
 #include <vector>
 
-namespace YAML {
-class Node;
-}
-
 namespace glidetrack {
 
 class ConfigError : public std::runtime_error {
  public:
+  /// `what` is the expectation, phrased "expected ..., got ...".
   ConfigError(std::string file, int line, std::string key_path, std::string what);
   const std::string& file() const { return file_; }
   int line() const { return line_; }  ///< 1-based; 0 when unknown
-  const std::string& key_path() const { return key_path_; }
+  const std::string& key_path() const { return key_path_; }  ///< empty for the top level
+  const std::string& expectation() const { return expectation_; }
 
  private:
   std::string file_;
   int line_;
   std::string key_path_;
+  std::string expectation_;
 };
 
 /// A view of one YAML node. Reading a key marks it used; finish() rejects unused keys.
+/// Copies share their bookkeeping, so a key read through any copy counts as used.
+/// Not thread-safe: read a file from one thread.
 class ConfigNode {
  public:
   /// Loads a file. Throws ConfigError (with the parser's line) on a syntax error or a missing file.
@@ -48,15 +56,25 @@ class ConfigNode {
   int line() const;                 ///< 1-based line of this node
   /// Directory of the file, for resolving relative paths; "." for parsed text.
   std::string directory() const;
-  /// Resolves a path written in this file relative to the file's directory.
+  /// Resolves a path written in this file relative to the file's directory
+  /// (absolute paths are returned unchanged).
   std::string resolve_path(const std::string& relative) const;
 
   bool is_map() const;
   bool is_sequence() const;
   bool is_scalar() const;
+  bool is_null() const;  ///< an empty value, as in "key:" with nothing after it
+  /// True if this map has the key. Does not mark it used, but makes it a known key.
   bool has(const std::string& key) const;
+  /// How the node reads in a message: 'text' for a scalar, "a map", "a sequence of 3", "nothing".
+  std::string describe() const;
 
-  /// Child of a map; ConfigError if missing.
+  /// Declares every key this map may hold (required and optional), so that an unknown-key
+  /// error lists them all and a missing-key error can point at a misspelt key.
+  /// ConfigError if this is not a map.
+  void allow_keys(const std::vector<std::string>& keys) const;
+
+  /// Child of a map; ConfigError if missing or if this is not a map.
   ConfigNode at(const std::string& key) const;
   /// Elements of a sequence; ConfigError if this is not a sequence.
   std::vector<ConfigNode> elements() const;
@@ -66,7 +84,7 @@ class ConfigNode {
   // Scalars of this node.
   double as_double() const;      ///< finite number
   long as_int() const;
-  bool as_bool() const;
+  bool as_bool() const;          ///< true or false
   std::string as_string() const;
 
   // Typed reads of a required key; ConfigError if missing or of the wrong type.
@@ -90,7 +108,9 @@ class ConfigNode {
   bool get_bool_or(const std::string& key, bool fallback) const;
   std::string get_string_or(const std::string& key, const std::string& fallback) const;
 
-  /// ConfigError if this map has keys that were never read.
+  /// ConfigError at the first key, in file order, that no reader asked for. Checks this map
+  /// and, recursively, every map and sequence read below it, so calling it once on the
+  /// root after reading a whole file rejects every unknown key of the file.
   void finish() const;
   /// ConfigError at this node with the given expectation, e.g. fail("expected min < max").
   [[noreturn]] void fail(const std::string& what) const;
@@ -98,6 +118,7 @@ class ConfigNode {
  private:
   struct Impl;
   explicit ConfigNode(std::shared_ptr<Impl> impl);
+  ConfigNode required_child(const std::string& key, const char* expectation) const;
   std::shared_ptr<Impl> impl_;
 };
 

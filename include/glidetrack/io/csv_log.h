@@ -1,6 +1,6 @@
 // CSV log writer. Each row is written whole, so a log cut short by a stopped run is
-// still complete and parseable up to its last row. Numbers are printed with 17
-// significant digits, so logs round-trip exactly and are byte-identical run to run.
+// still complete and parseable up to its last row. Numbers are printed in the shortest
+// form that round-trips exactly, so logs are exact and byte-identical run to run.
 #pragma once
 
 #include <cstdio>

@@ -15,8 +15,8 @@ namespace glidetrack {
 /// Accelerations written as affine in the input features w = [m0, rp1, delta, delta^2]
 /// (Eq. 5): [v_dot; w_dot] = drift + B * w.
 struct InputAffineAccel {
-  Eigen::Matrix<double, 6, 1> drift;
-  Eigen::Matrix<double, 6, 4> B;
+  Eigen::Matrix<double, 6, 1> drift = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 4> B = Eigen::Matrix<double, 6, 4>::Zero();
 };
 
 class GliderModel {

@@ -1,0 +1,90 @@
+// glidetrack glide --m0 KG --rp1 M [--vehicle FILE]
+// glidetrack glide --inverse --glide-angle RAD --speed MPS [--vehicle FILE]
+// Prints the steady straight glide (model/steady_glide.h) for given inputs, or the inputs
+// for a given glide, in SI units with angles also in degrees. Exit 1 if no equilibrium exists.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command_registry.h"
+#include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/model/steady_glide.h"
+
+namespace glidetrack::app {
+namespace {
+
+constexpr double kRadToDeg = 57.295779513082320876798;
+
+struct GlideOptions {
+  double m0 = NAN, rp1 = NAN, glide_angle = NAN, speed = NAN;
+  bool inverse = false;
+  std::string vehicle;
+  CLI::Option* m0_opt = nullptr;
+  CLI::Option* rp1_opt = nullptr;
+};
+
+void print_line(const char* name, double v, const char* unit) { std::printf("  %-12s %.9g %s\n", name, v, unit); }
+void print_angle(const char* name, double v) {
+  std::printf("  %-12s %.9g rad (%.6g deg)\n", name, v, v * kRadToDeg);
+}
+
+void require_finite(double v, const char* option) {
+  if (!std::isfinite(v)) throw CLI::ValidationError(option, "expected a finite number");
+}
+
+int run_glide(const GlideOptions& opt) {
+  const VehicleParams params = opt.vehicle.empty() ? miniglider_params() : load_vehicle_file(opt.vehicle);
+  const std::string source = opt.vehicle.empty() ? "built-in Table 1 values" : opt.vehicle;
+  const GliderModel model(params);
+  SteadyGlideResult r;
+  if (opt.inverse) {
+    require_finite(opt.glide_angle, "--glide-angle");
+    require_finite(opt.speed, "--speed");
+    if (!(opt.speed > 0.0)) throw CLI::ValidationError("--speed", "expected a speed > 0");
+    r = inverse_steady_glide(model, opt.glide_angle, opt.speed);
+  } else {
+    if (opt.m0_opt->count() == 0 || opt.rp1_opt->count() == 0) {
+      std::cerr << "error: glide needs --m0 and --rp1, or --inverse with --glide-angle and --speed\n";
+      return kExitBadInput;
+    }
+    require_finite(opt.m0, "--m0");
+    require_finite(opt.rp1, "--rp1");
+    r = solve_steady_glide(model, opt.m0, opt.rp1);
+  }
+  if (!r) {
+    std::cerr << "error: " << r.reason << "\n";
+    return kExitFailure;
+  }
+  const SteadyGlide& g = *r.glide;
+  std::printf("steady glide of %s (%s), delta = 0\n", params.name.c_str(), source.c_str());
+  print_line("m0", g.m0, "kg");
+  print_line("rp1", g.rp1, "m");
+  print_line("V", g.V, "m/s");
+  print_angle("theta", g.theta);
+  print_angle("alpha", g.alpha);
+  print_angle("glide angle", g.glide_angle);
+  std::printf("  %-12s [%.9g, %.9g, %.9g] m/s\n", "v_b", g.v_B[0], g.v_B[1], g.v_B[2]);
+  print_line("residual", g.residual, "(max |v_dot| [m/s^2], |w_dot| [rad/s^2])");
+  return kExitOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<GlideOptions>();
+  CLI::App* cmd = app.add_subcommand("glide", "Steady straight glide for given inputs, or inputs for a given glide");
+  opt->m0_opt = cmd->add_option("--m0", opt->m0, "net buoyancy m0 [kg]; > 0 sinks");
+  opt->rp1_opt = cmd->add_option("--rp1", opt->rp1, "movable-mass position rp1 [m]");
+  CLI::Option* inv = cmd->add_flag("--inverse", opt->inverse, "solve for m0, rp1 from --glide-angle and --speed");
+  CLI::Option* ga = cmd->add_option("--glide-angle", opt->glide_angle, "glide angle theta - alpha [rad]; < 0 descends");
+  CLI::Option* sp = cmd->add_option("--speed", opt->speed, "speed V [m/s]");
+  cmd->add_option("--vehicle", opt->vehicle, "vehicle file (default: the built-in Miniglider, Table 1)");
+  inv->needs(ga)->needs(sp)->excludes(opt->m0_opt)->excludes(opt->rp1_opt);
+  ga->needs(inv);
+  sp->needs(inv);
+  return [opt] { return run_glide(*opt); };
+}
+
+static RegisterCommand reg("glide", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

@@ -1,0 +1,239 @@
+#include "glidetrack/io/scenario_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/model/steady_glide.h"
+
+namespace glidetrack {
+
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+constexpr const char* kSettingsKeys[] = {"duration", "integration", "control_period", "control_rate",
+                                         "actuator_limits"};
+
+std::string num(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
+
+ChannelLimits read_channel(const ConfigNode& node, const ChannelLimits& base, const char* unit) {
+  if (!node.is_map()) node.fail("expected a map {min, max, rate}, got " + node.describe());
+  node.allow_keys({"min", "max", "rate"});
+  ChannelLimits c = base;
+  c.min = node.get_double_or("min", base.min);
+  c.max = node.get_double_or("max", base.max);
+  if (node.has("rate")) c.rate = node.get_positive("rate");
+  if (!(c.min < c.max)) {
+    const ConfigNode& at = node.has("max") ? node.at("max") : node.at("min");
+    at.fail("expected min < max, got min = " + num(c.min) + " " + unit + ", max = " + num(c.max) + " " + unit);
+  }
+  node.finish();
+  return c;
+}
+
+// Checks that an actuator position lies in its channel's range, at the key that set it.
+void require_in_range(const ConfigNode& at, double v, const ChannelLimits& c, const char* channel,
+                      const char* unit) {
+  if (v < c.min || v > c.max)
+    at.fail(std::string("expected a value within the ") + channel + " actuator range [" + num(c.min) + ", " +
+            num(c.max) + "] " + unit + ", got " + at.describe());
+}
+
+}  // namespace
+
+const char* integrator_name(IntegratorKind kind) { return kind == IntegratorKind::kRk4 ? "rk4" : "dopri5"; }
+
+ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits& base) {
+  if (!node.is_map()) node.fail("expected a map of channels (m0, rp1, delta), got " + node.describe());
+  node.allow_keys({"m0", "rp1", "delta"});
+  ActuatorLimits l = base;
+  if (node.has("m0")) l.m0 = read_channel(node.at("m0"), base.m0, "kg");
+  if (node.has("rp1")) l.rp1 = read_channel(node.at("rp1"), base.rp1, "m");
+  if (node.has("delta")) l.delta = read_channel(node.at("delta"), base.delta, "rad");
+  node.finish();
+  return l;
+}
+
+SimulationSettings read_simulation_settings(const ConfigNode& node) {
+  SimulationSettings s;
+  for (const char* key : kSettingsKeys) node.has(key);  // known keys of the shared map
+  s.duration = node.get_positive("duration");
+
+  const ConfigNode integ = node.at("integration");
+  if (!integ.is_map()) integ.fail("expected a map {method, step}, got " + integ.describe());
+  integ.allow_keys({"method", "step", "tolerances"});
+  const std::string method = integ.get_choice("method", {"rk4", "dopri5"});
+  s.integrator = method == "rk4" ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
+  s.dt = integ.get_positive("step");
+  if (integ.has("tolerances")) {
+    const ConfigNode tol = integ.at("tolerances");
+    if (s.integrator != IntegratorKind::kDopri5)
+      tol.fail("expected tolerances only with method dopri5, got them with method " + method);
+    if (!tol.is_map()) tol.fail("expected a map {abs, rel}, got " + tol.describe());
+    tol.allow_keys({"abs", "rel"});
+    if (tol.has("abs")) s.tolerances.abs = tol.get_positive("abs");
+    if (tol.has("rel")) s.tolerances.rel = tol.get_positive("rel");
+    tol.finish();
+  }
+  integ.finish();
+  if (s.dt > s.duration) {
+    const ConfigNode step = integ.at("step");
+    step.fail("expected a step <= duration = " + num(s.duration) + " s, got " + step.describe());
+  }
+
+  const bool has_period = node.has("control_period");
+  const bool has_rate = node.has("control_rate");
+  if (has_period == has_rate) {
+    if (has_period)
+      node.at("control_rate").fail("expected either control_period or control_rate, got both");
+    const std::string key = node.path().empty() ? "control_period" : node.path() + ".control_period";
+    throw ConfigError(node.file(), node.line(), key,
+                      "expected control_period [s] or control_rate [Hz] (required key), got neither");
+  }
+  const ConfigNode ctrl = has_period ? node.at("control_period") : node.at("control_rate");
+  if (has_period) {
+    s.control_period = node.get_positive("control_period");
+  } else {
+    s.control_period = 1.0 / node.get_positive("control_rate");
+  }
+  const double ratio = s.control_period / s.dt;
+  const double whole = std::round(ratio);
+  if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio)
+    ctrl.fail("expected a control period that is a whole multiple of integration.step = " + num(s.dt) +
+              " s, got a period of " + num(s.control_period) + " s");
+  if (s.control_period > s.duration)
+    ctrl.fail("expected a control period <= duration = " + num(s.duration) + " s, got " + num(s.control_period) + " s");
+  // The log ends exactly at `duration` only if the run is a whole number of control periods.
+  const double periods = s.duration / s.control_period;
+  if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
+    node.at("duration").fail("expected a whole number of control periods (" + num(s.control_period) + " s), got " +
+                             node.at("duration").describe() + " s");
+
+  if (node.has("actuator_limits")) s.limits = read_actuator_limits(node.at("actuator_limits"));
+  // Every condition of validate() is checked above at its key; this keeps the two in step.
+  try {
+    validate(s);
+  } catch (const std::invalid_argument& e) {
+    node.fail(std::string("expected valid simulation settings, got: ") + e.what());
+  }
+  return s;
+}
+
+InitialCondition read_initial_state(const ConfigNode& node, const GliderModel& model) {
+  if (!node.is_map()) node.fail("expected a map (steady_glide or an explicit state), got " + node.describe());
+  node.allow_keys({"steady_glide", "position", "psi", "euler", "v_body", "w_body", "inputs"});
+  InitialCondition ic;
+  if (node.has("steady_glide")) {
+    for (const char* key : {"euler", "v_body", "w_body", "inputs"}) {
+      if (node.has(key))
+        node.at(key).fail(std::string("expected either steady_glide or an explicit state, got steady_glide and ") + key);
+    }
+    const ConfigNode sg = node.at("steady_glide");
+    if (!sg.is_map()) sg.fail("expected a map {m0, rp1}, got " + sg.describe());
+    sg.allow_keys({"m0", "rp1"});
+    const double m0 = sg.get_double("m0");
+    const double rp1 = sg.get_double("rp1");
+    sg.finish();
+    const Eigen::Vector3d p = node.has("position") ? node.get_vector3("position") : Eigen::Vector3d::Zero();
+    const double psi = node.get_double_or("psi", 0.0);
+    const SteadyGlideResult r = solve_steady_glide(model, m0, rp1);
+    if (!r) sg.fail("expected inputs (m0, rp1) that have a steady glide, got none: " + r.reason);
+    ic.x = r.glide->state(p, psi);
+    ic.achieved = Input{m0, rp1, 0.0};
+  } else {
+    ic.x.segment<3>(0) = node.get_vector3("position");
+    const Eigen::Vector3d euler = node.get_vector3("euler");
+    if (!(std::abs(euler[1]) < kHalfPi))
+      node.at("euler").elements()[1].fail("expected a pitch theta with |theta| < pi/2 (Euler angles are singular there), got " +
+                                          node.at("euler").elements()[1].describe());
+    ic.x.segment<3>(3) = euler;
+    ic.x.segment<3>(6) = node.get_vector3("v_body");
+    ic.x.segment<3>(9) = node.get_vector3("w_body");
+    const ConfigNode u = node.at("inputs");
+    if (!u.is_map()) u.fail("expected a map {m0, rp1, delta}, got " + u.describe());
+    u.allow_keys({"m0", "rp1", "delta"});
+    ic.achieved = Input{u.get_double("m0"), u.get_double("rp1"), u.get_double("delta")};
+    u.finish();
+  }
+  node.finish();
+  return ic;
+}
+
+std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node) {
+  if (!node.is_sequence()) node.fail("expected a sequence of rows {t, m0, rp1, delta}, got " + node.describe());
+  const std::vector<ConfigNode> rows = node.elements();
+  if (rows.empty()) node.fail("expected at least one row {t, m0, rp1, delta}, got an empty sequence");
+  std::vector<ScheduleRow> out;
+  out.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ConfigNode& r = rows[i];
+    if (!r.is_map()) r.fail("expected a row {t, m0, rp1, delta}, got " + r.describe());
+    r.allow_keys({"t", "m0", "rp1", "delta"});
+    ScheduleRow row;
+    row.t = r.get_double("t");
+    if (i == 0 && row.t != 0.0) r.at("t").fail("expected 0 (the schedule starts at t = 0), got " + r.at("t").describe());
+    if (i > 0 && !(row.t > out.back().t))
+      r.at("t").fail("expected a time greater than " + rows[i - 1].path() + ".t = " + num(out.back().t) +
+                     " s (times strictly increase), got " + r.at("t").describe());
+    row.u.m0 = r.get_double("m0");
+    row.u.rp1 = r.get_double("rp1");
+    row.u.delta = r.get_double("delta");
+    r.finish();
+    out.push_back(row);
+  }
+  return out;
+}
+
+Scenario read_scenario(const ConfigNode& root) {
+  Scenario sc;
+  root.allow_keys({"description", "vehicle", "duration", "integration", "control_period", "control_rate",
+                   "actuator_limits", "initial_state", "inputs"});
+  sc.file = root.file();
+  sc.description = root.get_string_or("description", "");
+
+  const ConfigNode vnode = root.at("vehicle");
+  const std::string vehicle_rel = vnode.as_string();
+  sc.vehicle_file = root.resolve_path(vehicle_rel);
+  if (!std::ifstream(sc.vehicle_file))
+    vnode.fail("expected a readable vehicle file, got '" + vehicle_rel + "' (" + sc.vehicle_file + " cannot be opened)");
+  sc.vehicle = load_vehicle_file(sc.vehicle_file);
+
+  sc.settings = read_simulation_settings(root);
+  const GliderModel model(sc.vehicle);
+  const ConfigNode init = root.at("initial_state");
+  sc.initial = read_initial_state(init, model);
+  sc.inputs = read_input_schedule(root.at("inputs"));
+  root.finish();
+
+  // The actuators cannot start outside their range.
+  const ActuatorLimits& lim = sc.settings.limits;
+  if (init.has("steady_glide")) {
+    const ConfigNode sg = init.at("steady_glide");
+    require_in_range(sg.at("m0"), sc.initial.achieved.m0, lim.m0, "m0", "kg");
+    require_in_range(sg.at("rp1"), sc.initial.achieved.rp1, lim.rp1, "rp1", "m");
+  } else {
+    const ConfigNode u = init.at("inputs");
+    require_in_range(u.at("m0"), sc.initial.achieved.m0, lim.m0, "m0", "kg");
+    require_in_range(u.at("rp1"), sc.initial.achieved.rp1, lim.rp1, "rp1", "m");
+    require_in_range(u.at("delta"), sc.initial.achieved.delta, lim.delta, "delta", "rad");
+  }
+  // A row after the end of the run would never act: almost certainly a mistake.
+  const std::vector<ConfigNode> rows = root.at("inputs").elements();
+  for (std::size_t i = 0; i < sc.inputs.size(); ++i) {
+    if (sc.inputs[i].t > sc.settings.duration)
+      rows[i].at("t").fail("expected a time <= duration = " + num(sc.settings.duration) + " s, got " +
+                           rows[i].at("t").describe());
+  }
+  return sc;
+}
+
+Scenario load_scenario_file(const std::string& path) { return read_scenario(ConfigNode::load_file(path)); }
+
+}  // namespace glidetrack

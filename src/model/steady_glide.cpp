@@ -1,0 +1,322 @@
+#include "glidetrack/model/steady_glide.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "glidetrack/model/kinematics.h"
+
+namespace glidetrack {
+
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+// Planar state with phi = psi = 0, omega = 0 and beta = 0.
+Vector12 planar_state(double theta, double v1, double v3) {
+  Vector12 x = Vector12::Zero();
+  x[kTheta] = theta;
+  x[kV1] = v1;
+  x[kV3] = v3;
+  return x;
+}
+
+double max_accel(const Vector12& d) { return d.tail<6>().cwiseAbs().maxCoeff(); }
+
+// The three non-trivial equilibrium equations in the vertical plane.
+Eigen::Vector3d planar_residual(const GliderModel& model, const Vector12& x, const Input& u) {
+  Vector12 d;
+  model.derivative(x, u, d);
+  return {d[kV1], d[kV3], d[kW2]};
+}
+
+// Newton iteration on three unknowns y, mapped to (state, input) by `map`, with a central
+// difference Jacobian. Keeps the iterate with the smallest residual, so it cannot make a
+// good starting point worse; stops when the residual no longer falls.
+template <typename Map>
+Eigen::Vector3d newton_polish(const GliderModel& model, Map&& map, Eigen::Vector3d y,
+                              const Eigen::Vector3d& scale) {
+  Vector12 x;
+  Input u;
+  auto residual = [&](const Eigen::Vector3d& yy) {
+    map(yy, x, u);
+    return planar_residual(model, x, u);
+  };
+  Eigen::Vector3d r = residual(y);
+  double best = r.cwiseAbs().maxCoeff();
+  for (int it = 0; it < 30 && best > 0.0; ++it) {
+    Eigen::Matrix3d Jac;
+    for (int j = 0; j < 3; ++j) {
+      const double h = 1e-7 * scale[j];
+      Eigen::Vector3d yp = y, ym = y;
+      yp[j] += h;
+      ym[j] -= h;
+      Jac.col(j) = (residual(yp) - residual(ym)) / (2.0 * h);
+    }
+    const Eigen::Vector3d step = Jac.fullPivLu().solve(-r);
+    if (!step.allFinite()) break;
+    const Eigen::Vector3d y_new = y + step;
+    const Eigen::Vector3d r_new = residual(y_new);
+    const double norm_new = r_new.cwiseAbs().maxCoeff();
+    if (!(norm_new < best)) break;
+    y = y_new;
+    r = r_new;
+    best = norm_new;
+  }
+  return y;
+}
+
+// Largest real part of the eigenvalues of d/dx of [phi, theta, v, w] at an equilibrium.
+// Yaw and position do not enter these derivatives and are left out (they are neutral).
+double max_real_eigenvalue(const GliderModel& model, const Vector12& x0, const Input& u) {
+  constexpr int kIdx[8] = {kPhi, kTheta, kV1, kV2, kV3, kW1, kW2, kW3};
+  const double V = x0.segment<3>(kV1).norm();
+  Eigen::Matrix<double, 8, 8> A;
+  for (int j = 0; j < 8; ++j) {
+    const bool is_velocity = kIdx[j] >= kV1 && kIdx[j] <= kV3;
+    const double h = is_velocity ? 1e-6 * std::max(V, 1e-6) : 1e-7;
+    Vector12 xp = x0, xm = x0, dp, dm;
+    xp[kIdx[j]] += h;
+    xm[kIdx[j]] -= h;
+    model.derivative(xp, u, dp);
+    model.derivative(xm, u, dm);
+    for (int i = 0; i < 8; ++i) A(i, j) = (dp[kIdx[i]] - dm[kIdx[i]]) / (2.0 * h);
+  }
+  const Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> es(A, false);
+  return es.eigenvalues().real().maxCoeff();
+}
+
+// Force balance for a trial alpha: speed and pitch of the straight glide that balances the
+// net weight, if one exists (sign(C_L) = sign(m0), |theta| < pi/2).
+struct TrialGlide {
+  bool admissible = false;
+  double V = 0.0, theta = 0.0;
+};
+
+TrialGlide force_balance(const VehicleParams& p, double m0, double alpha) {
+  const HydroCoefficients& c = p.hydro;
+  const double CD = c.C_D0 + c.C_D_alpha * alpha * alpha;
+  const double CL = c.C_L0 + c.C_L_alpha * alpha;
+  TrialGlide t;
+  const double s = m0 > 0.0 ? 1.0 : -1.0;
+  if (!(CL * s > 0.0)) return t;
+  // D = -m0 g sin(gamma), L = m0 g cos(gamma).
+  const double gamma = std::atan2(-CD * s, CL * s);
+  t.theta = gamma + alpha;
+  if (!(std::abs(t.theta) < kHalfPi)) return t;
+  t.V = std::sqrt(std::abs(m0) * p.g / (0.5 * p.rho * p.S * std::hypot(CD, CL)));
+  t.admissible = std::isfinite(t.V) && t.V > 0.0;
+  return t;
+}
+
+// Fills the derived fields of a glide from its state (theta, v1, v3) and input.
+SteadyGlide make_glide(const GliderModel& model, double theta, double v1, double v3, double m0, double rp1) {
+  SteadyGlide g;
+  g.theta = theta;
+  g.v_B = Eigen::Vector3d(v1, 0.0, v3);
+  g.V = std::hypot(v1, v3);
+  g.alpha = std::atan2(v3, v1);
+  g.glide_angle = theta - g.alpha;
+  g.m0 = m0;
+  g.rp1 = rp1;
+  const Vector12 x = planar_state(theta, v1, v3);
+  const Input u{m0, rp1, 0.0};
+  Vector12 d;
+  model.derivative(x, u, d);
+  g.residual = max_accel(d);
+  g.max_real_eigenvalue = max_real_eigenvalue(model, x, u);
+  g.stable = g.max_real_eigenvalue < 0.0;
+  return g;
+}
+
+std::string check_bounds(const SteadyGlideBounds& b) {
+  if (!(std::isfinite(b.alpha_max) && b.alpha_max > 0.0 && b.alpha_max < kHalfPi))
+    return fmt("alpha_max must be in (0, pi/2), got %g", b.alpha_max);
+  if (b.scan_points < 3) return fmt("scan_points must be >= 3, got %g", b.scan_points);
+  return {};
+}
+
+SteadyGlideResult failure(std::string reason) {
+  SteadyGlideResult r;
+  r.reason = std::move(reason);
+  return r;
+}
+
+}  // namespace
+
+Vector12 SteadyGlide::state(const Eigen::Vector3d& p_I, double psi) const {
+  Vector12 x = planar_state(theta, v_B[0], v_B[2]);
+  x.segment<3>(kX) = p_I;
+  x[kPsi] = psi;
+  return x;
+}
+
+Eigen::Vector3d SteadyGlide::velocity_I(double psi) const { return rotation_ib(0.0, theta, psi) * v_B; }
+
+SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double rp1,
+                                     const SteadyGlideBounds& bounds) {
+  if (const std::string bad = check_bounds(bounds); !bad.empty()) return failure(bad);
+  if (!std::isfinite(m0) || !std::isfinite(rp1)) return failure("m0 and rp1 must be finite");
+  if (m0 == 0.0)
+    return failure(
+        "m0 = 0: with zero net weight no hydrodynamic force is needed, so the only equilibrium is "
+        "rest (V = 0), not a glide");
+  const VehicleParams& p = model.params();
+  const Input u{m0, rp1, 0.0};
+
+  // Pitch-moment balance (w2_dot of Eq. 2) along the force-balance family alpha -> (V, theta).
+  auto pitch_balance = [&](double alpha, TrialGlide* trial) {
+    *trial = force_balance(p, m0, alpha);
+    if (!trial->admissible) return std::numeric_limits<double>::quiet_NaN();
+    const Vector12 x = planar_state(trial->theta, trial->V * std::cos(alpha), trial->V * std::sin(alpha));
+    Vector12 d;
+    model.derivative(x, u, d);
+    return d[kW2];
+  };
+
+  // Scan for brackets, refine each by bisection.
+  const int n = bounds.scan_points;
+  std::vector<double> roots;
+  TrialGlide trial;
+  double a_prev = -bounds.alpha_max;
+  double f_prev = pitch_balance(a_prev, &trial);
+  if (f_prev == 0.0) roots.push_back(a_prev);
+  for (int i = 1; i < n; ++i) {
+    const double a = -bounds.alpha_max + 2.0 * bounds.alpha_max * i / (n - 1);
+    const double f = pitch_balance(a, &trial);
+    if (f == 0.0) {
+      roots.push_back(a);
+    } else if (std::isfinite(f) && std::isfinite(f_prev) && f_prev != 0.0 && (f > 0.0) != (f_prev > 0.0)) {
+      double lo = a_prev, hi = a, f_lo = f_prev;
+      for (int it = 0; it < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::abs(hi); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const double f_mid = pitch_balance(mid, &trial);
+        if (!std::isfinite(f_mid)) break;
+        if ((f_mid > 0.0) == (f_lo > 0.0)) {
+          lo = mid;
+          f_lo = f_mid;
+        } else {
+          hi = mid;
+        }
+      }
+      roots.push_back(0.5 * (lo + hi));
+    }
+    a_prev = a;
+    f_prev = f;
+  }
+  if (roots.empty())
+    return failure(fmt("no steady glide for m0 = %.6g kg, rp1 = %.6g m: the pitch-moment balance has no root "
+                       "with |alpha| <= %.4g rad",
+                       m0, rp1, bounds.alpha_max));
+
+  std::vector<SteadyGlide> found;
+  for (const double alpha : roots) {
+    const TrialGlide t = force_balance(p, m0, alpha);
+    // Polish (theta, v1, v3) on the model's own equations.
+    const Eigen::Vector3d y0(t.theta, t.V * std::cos(alpha), t.V * std::sin(alpha));
+    const Eigen::Vector3d scale(1.0, t.V, t.V);
+    const Eigen::Vector3d y = newton_polish(
+        model,
+        [&](const Eigen::Vector3d& yy, Vector12& x, Input& uu) {
+          x = planar_state(yy[0], yy[1], yy[2]);
+          uu = u;
+        },
+        y0, scale);
+    SteadyGlide g = make_glide(model, y[0], y[1], y[2], m0, rp1);
+    if (std::abs(g.alpha) <= bounds.alpha_max && std::abs(g.theta) < kHalfPi && g.v_B[0] > 0.0) found.push_back(g);
+  }
+  if (found.empty())
+    return failure(fmt("no steady glide for m0 = %.6g kg, rp1 = %.6g m: the Newton polish left |alpha| <= %.4g rad",
+                       m0, rp1, bounds.alpha_max));
+
+  // Stable first, then the smallest |alpha| (see the header).
+  const auto best = std::min_element(found.begin(), found.end(), [](const SteadyGlide& a, const SteadyGlide& b) {
+    if (a.stable != b.stable) return a.stable;
+    return std::abs(a.alpha) < std::abs(b.alpha);
+  });
+  SteadyGlideResult result;
+  result.glide = *best;
+  result.glide->n_equilibria = static_cast<int>(found.size());
+  return result;
+}
+
+SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_angle, double V,
+                                       const SteadyGlideBounds& bounds) {
+  if (const std::string bad = check_bounds(bounds); !bad.empty()) return failure(bad);
+  if (!std::isfinite(glide_angle) || !(std::abs(glide_angle) < kHalfPi))
+    return failure(fmt("glide angle must be in (-pi/2, pi/2), got %g rad", glide_angle));
+  if (!std::isfinite(V) || !(V > 0.0)) return failure(fmt("speed V must be > 0, got %g m/s", V));
+  if (glide_angle == 0.0)
+    return failure("a level glide (glide angle 0) needs zero drag: no steady glide exists");
+  const VehicleParams& p = model.params();
+  const HydroCoefficients& c = p.hydro;
+
+  // D cos(gamma) + L sin(gamma) = 0 with D, L of Eq. (4) at delta = 0: a quadratic in alpha.
+  const double cg = std::cos(glide_angle), sg = std::sin(glide_angle);
+  const double qa = c.C_D_alpha * cg, qb = c.C_L_alpha * sg, qc = c.C_D0 * cg + c.C_L0 * sg;
+  std::vector<double> candidates;
+  if (qa == 0.0) {
+    if (qb != 0.0) candidates.push_back(-qc / qb);
+  } else {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc >= 0.0) {
+      // Stable form of the two roots.
+      const double qq = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+      candidates.push_back(qq / qa);
+      if (qq != 0.0) candidates.push_back(qc / qq);
+    }
+  }
+  double alpha = std::numeric_limits<double>::quiet_NaN();
+  for (const double a : candidates)
+    if (std::abs(a) <= bounds.alpha_max && std::abs(glide_angle + a) < kHalfPi &&
+        !(std::abs(a) >= std::abs(alpha)))
+      alpha = a;
+  if (!std::isfinite(alpha))
+    return failure(fmt("no angle of attack with |alpha| <= %.4g rad gives the glide angle %.6g rad "
+                       "(tan(gamma) = -D/L has no root in range)",
+                       bounds.alpha_max, glide_angle));
+
+  // m0 from the force balance (least squares on v1_dot = v3_dot = 0, affine in m0; Eq. 5) and
+  // rp1 from the pitch balance (affine in rp1), both with the model's own input split.
+  const double theta = glide_angle + alpha;
+  const Vector12 x = planar_state(theta, V * std::cos(alpha), V * std::sin(alpha));
+  const InputAffineAccel aff = model.input_affine(x);
+  const Eigen::Vector2d b_m0(aff.B(0, 0), aff.B(2, 0));
+  const Eigen::Vector2d f0(aff.drift[0], aff.drift[2]);
+  const double m0 = -b_m0.dot(f0) / b_m0.squaredNorm();
+  if (!(std::abs(aff.B(4, 1)) > 0.0)) return failure("the movable mass has no pitch authority at this attitude");
+  const double rp1 = -aff.drift[4] / aff.B(4, 1);
+
+  // Polish (alpha, m0, rp1) at fixed glide angle and speed.
+  const Eigen::Vector3d y0(alpha, m0, rp1);
+  const Eigen::Vector3d scale(1.0, std::max(std::abs(m0), 1e-6), std::max(std::abs(rp1), 1e-6));
+  const Eigen::Vector3d y = newton_polish(
+      model,
+      [&](const Eigen::Vector3d& yy, Vector12& xx, Input& uu) {
+        xx = planar_state(glide_angle + yy[0], V * std::cos(yy[0]), V * std::sin(yy[0]));
+        uu = {yy[1], yy[2], 0.0};
+      },
+      y0, scale);
+  SteadyGlideResult result;
+  result.glide = make_glide(model, glide_angle + y[0], V * std::cos(y[0]), V * std::sin(y[0]), y[1], y[2]);
+  return result;
+}
+
+std::string check_within_limits(const SteadyGlide& g, const ActuatorLimits& limits) {
+  if (g.m0 < limits.m0.min || g.m0 > limits.m0.max)
+    return fmt("m0 = %.4g g is outside [%.4g, %.4g] g", 1e3 * g.m0, 1e3 * limits.m0.min, 1e3 * limits.m0.max);
+  if (g.rp1 < limits.rp1.min || g.rp1 > limits.rp1.max)
+    return fmt("rp1 = %.4g mm is outside [%.4g, %.4g] mm", 1e3 * g.rp1, 1e3 * limits.rp1.min, 1e3 * limits.rp1.max);
+  return {};
+}
+
+}  // namespace glidetrack

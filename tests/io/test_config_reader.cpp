@@ -1,0 +1,202 @@
+// ConfigNode: every error names file, line and key path, and says what was expected.
+#include <gtest/gtest.h>
+
+#include "glidetrack/io/config_reader.h"
+
+using namespace glidetrack;
+
+namespace {
+
+// Runs f, which must throw ConfigError, and returns the error.
+template <typename F>
+ConfigError expect_config_error(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a ConfigError";
+  return ConfigError("", 0, "", "");
+}
+
+const char* kText =
+    "duration: 600\n"            // 1
+    "integration:\n"             // 2
+    "  method: rk4\n"            // 3
+    "  step: 0.01\n"             // 4
+    "inputs:\n"                  // 5
+    "  - {t: 0, m0: 0.02}\n"     // 6
+    "  - {t: 5, m0: abc}\n"      // 7
+    "  - {t: 9, m0: .nan}\n"     // 8
+    "name: \"12\"\n"             // 9
+    "flag: true\n"               // 10
+    "vec: [1, 2, 3]\n";          // 11
+
+}  // namespace
+
+TEST(ConfigReader, ReadsTypedValuesAndFinishesWhenEveryKeyWasRead) {
+  // Given a well-formed map
+  const ConfigNode root = ConfigNode::parse(kText, "mem.yaml");
+  // When every key is read with its type
+  EXPECT_EQ(root.get_positive("duration"), 600.0);
+  const ConfigNode integ = root.at("integration");
+  EXPECT_EQ(integ.get_choice("method", {"rk4", "dopri5"}), "rk4");
+  EXPECT_EQ(integ.get_double("step", 1e-6, 1.0), 0.01);
+  const auto rows = root.at("inputs").elements();
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) {
+    r.get_double("t");
+    r.at("m0");
+  }
+  EXPECT_EQ(root.get_string("name"), "12");
+  EXPECT_TRUE(root.get_bool("flag"));
+  EXPECT_EQ(root.get_vector3("vec"), Eigen::Vector3d(1, 2, 3));
+  // Then finish() accepts the file, and each node knows where it came from
+  EXPECT_NO_THROW(root.finish());
+  EXPECT_EQ(integ.path(), "integration");
+  EXPECT_EQ(integ.line(), 2);
+  EXPECT_EQ(rows[1].path(), "inputs[1]");
+  EXPECT_EQ(rows[1].line(), 7);
+}
+
+TEST(ConfigReader, MissingKeyNamesTheKeyPathAndTheLineOfItsMap) {
+  const ConfigNode root = ConfigNode::parse(kText, "mem.yaml");
+  const ConfigError e = expect_config_error([&] { root.at("integration").get_positive("tolerance"); });
+  EXPECT_EQ(e.file(), "mem.yaml");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key_path(), "integration.tolerance");
+  EXPECT_STREQ(e.what(),
+               "mem.yaml:2: integration.tolerance: expected a positive number (required key), got no such key");
+}
+
+TEST(ConfigReader, MissingKeyPointsAtALikelyMisspellingOnceTheKeysAreDeclared) {
+  const ConfigNode root = ConfigNode::parse("durtion: 5\nother: 1\n", "mem.yaml");
+  root.allow_keys({"duration", "other"});
+  const ConfigError e = expect_config_error([&] { root.get_double("duration"); });
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.key_path(), "duration");
+  EXPECT_NE(std::string(e.what()).find("'durtion'"), std::string::npos) << e.what();
+}
+
+TEST(ConfigReader, UnknownKeyIsRejectedByFinishAtItsOwnLineEvenInsideSequences) {
+  // Given a file whose third row has a key no reader asks for
+  const ConfigNode root = ConfigNode::parse("inputs:\n  - {t: 0}\n  - {t: 1}\n  - {t: 2, dt: 3}\n", "s.yaml");
+  for (const auto& r : root.at("inputs").elements()) r.get_double("t");
+  // When the root is finished
+  const ConfigError e = expect_config_error([&] { root.finish(); });
+  // Then the error is at that key
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.key_path(), "inputs[2].dt");
+  EXPECT_EQ(e.expectation(), "expected one of the keys t, got the unknown key 'dt'");
+}
+
+TEST(ConfigReader, UnreadTopLevelKeyIsUnknown) {
+  const ConfigNode root = ConfigNode::parse("a: 1\nb: 2\n", "s.yaml");
+  root.get_double("a");
+  const ConfigError e = expect_config_error([&] { root.finish(); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key_path(), "b");
+}
+
+TEST(ConfigReader, HasDoesNotMarkAKeyUsed) {
+  const ConfigNode root = ConfigNode::parse("a: 1\n", "s.yaml");
+  EXPECT_TRUE(root.has("a"));
+  EXPECT_FALSE(root.has("b"));
+  EXPECT_THROW(root.finish(), ConfigError);
+}
+
+TEST(ConfigReader, WrongTypesAreRejectedWithWhatWasFound) {
+  const ConfigNode root = ConfigNode::parse(kText, "mem.yaml");
+  const auto rows = root.at("inputs").elements();
+  ConfigError e = expect_config_error([&] { rows[1].get_double("m0"); });
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_EQ(e.key_path(), "inputs[1].m0");
+  EXPECT_EQ(e.expectation(), "expected a number, got 'abc'");
+  e = expect_config_error([&] { root.get_double("integration"); });
+  EXPECT_EQ(e.expectation(), "expected a number, got a map");
+  e = expect_config_error([&] { root.get_double("name"); });
+  EXPECT_EQ(e.expectation(), "expected a number, got the quoted text '12'");
+  e = expect_config_error([&] { root.get_vector("vec", 2); });
+  EXPECT_EQ(e.expectation(), "expected a sequence of 2 numbers, got a sequence of 3");
+  e = expect_config_error([&] { root.get_bool("duration"); });
+  EXPECT_EQ(e.expectation(), "expected true or false, got '600'");
+  e = expect_config_error([&] { root.at("integration").get_choice("method", {"dopri5"}); });
+  EXPECT_EQ(e.expectation(), "expected one of dopri5, got 'rk4'");
+  e = expect_config_error([&] { ConfigNode::parse("n: 1.5\n", "i.yaml").get_int("n"); });
+  EXPECT_EQ(e.expectation(), "expected an integer, got '1.5'");
+  e = expect_config_error([&] { ConfigNode::parse("n:\n", "i.yaml").get_double("n"); });
+  EXPECT_EQ(e.expectation(), "expected a number, got nothing");
+}
+
+TEST(ConfigReader, NonFiniteNumbersAreRejected) {
+  for (const char* v : {".nan", ".inf", "-.inf", "nan", "inf", "1e999", "-1e400"}) {
+    const ConfigNode root = ConfigNode::parse(std::string("x: ") + v + "\n", "f.yaml");
+    const ConfigError e = expect_config_error([&] { root.get_double("x"); });
+    EXPECT_EQ(e.expectation(), std::string("expected a finite number, got '") + v + "'");
+    EXPECT_EQ(e.line(), 1);
+  }
+}
+
+TEST(ConfigReader, RangeChecksNameTheRange) {
+  const ConfigNode root = ConfigNode::parse("a: -2\nb: 0\n", "r.yaml");
+  EXPECT_EQ(expect_config_error([&] { root.get_double("a", -1.0, 1.0); }).expectation(),
+            "expected a number in [-1, 1], got '-2'");
+  EXPECT_EQ(expect_config_error([&] { root.get_positive("b"); }).expectation(),
+            "expected a positive number, got '0'");
+  EXPECT_EQ(root.get_non_negative("b"), 0.0);
+  EXPECT_EQ(expect_config_error([&] { root.get_non_negative("a"); }).expectation(),
+            "expected a number >= 0, got '-2'");
+}
+
+TEST(ConfigReader, OptionalKeysFallBackOnlyWhenAbsent) {
+  const ConfigNode root = ConfigNode::parse("a: 2\nb: x\n", "o.yaml");
+  EXPECT_EQ(root.get_double_or("a", 5.0), 2.0);
+  EXPECT_EQ(root.get_double_or("c", 5.0), 5.0);
+  EXPECT_EQ(root.get_int_or("c", 7), 7);
+  EXPECT_TRUE(root.get_bool_or("c", true));
+  EXPECT_EQ(root.get_string_or("c", "z"), "z");
+  // A present optional key is still type-checked.
+  EXPECT_THROW(root.get_double_or("b", 1.0), ConfigError);
+}
+
+TEST(ConfigReader, SyntaxErrorsReportTheParsersLine) {
+  const ConfigError e =
+      expect_config_error([] { ConfigNode::parse("a: 1\nb: [1, 2\nc: 3\n", "syntax.yaml"); });
+  EXPECT_EQ(e.file(), "syntax.yaml");
+  EXPECT_GE(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("syntax error"), std::string::npos);
+}
+
+TEST(ConfigReader, DuplicateKeysAreRejected) {
+  const ConfigNode root = ConfigNode::parse("a: 1\nb: 2\na: 3\n", "d.yaml");
+  const ConfigError e = expect_config_error([&] { root.get_double("a"); });
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key_path(), "a");
+}
+
+TEST(ConfigReader, TheTopLevelMustBeAMap) {
+  EXPECT_EQ(expect_config_error([] { ConfigNode::parse("- 1\n- 2\n", "l.yaml"); }).expectation(),
+            "expected a map of keys, got a sequence of 2");
+  EXPECT_EQ(expect_config_error([] { ConfigNode::parse("", "e.yaml"); }).expectation(),
+            "expected a map of keys, got nothing");
+}
+
+TEST(ConfigReader, AMissingFileIsAConfigErrorNamingIt) {
+  const ConfigError e = expect_config_error([] { ConfigNode::load_file("/nonexistent/dir/x.yaml"); });
+  EXPECT_EQ(e.file(), "/nonexistent/dir/x.yaml");
+}
+
+TEST(ConfigReader, RelativePathsResolveAgainstTheFilesDirectory) {
+  const ConfigNode root = ConfigNode::load_file(GLIDETRACK_SOURCE_DIR "/config/scenarios/straight_glide.yaml");
+  EXPECT_EQ(root.directory(), GLIDETRACK_SOURCE_DIR "/config/scenarios");
+  EXPECT_EQ(root.resolve_path("../vehicles/miniglider.yaml"), GLIDETRACK_SOURCE_DIR "/config/vehicles/miniglider.yaml");
+  EXPECT_EQ(root.resolve_path("/abs/v.yaml"), "/abs/v.yaml");
+  EXPECT_EQ(ConfigNode::parse("a: 1\n", "x.yaml").directory(), ".");
+}
+
+TEST(ConfigReader, FailRaisesAtTheNode) {
+  const ConfigNode root = ConfigNode::parse("a:\n  b: 1\n", "f.yaml");
+  const ConfigNode b = root.at("a").at("b");
+  const ConfigError e = expect_config_error([&] { b.fail("expected b > 1, got 1"); });
+  EXPECT_STREQ(e.what(), "f.yaml:2: a.b: expected b > 1, got 1");
+}
