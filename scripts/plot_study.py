@@ -1,0 +1,242 @@
+#!/usr/bin/env python3
+"""Figures of a tracking study in the style of Figs. 4 and 5 of the paper.
+
+A study directory holds one log per trajectory and controller:
+
+    DIR/<trajectory>/<controller>/log.csv      controllers: proposed, baseline, pid
+
+For each trajectory this writes DIR/<trajectory>.png with
+  (a)     the 3-D path of every controller against the reference (depth down),
+  (b)-(e) e_rho, e_z, e_theta and xi against time,
+  (f)-(h) r_p1, m0 and delta against time, commanded (dashed) against achieved (solid),
+all controllers overlaid and named as in the paper ("prop", "bc", "pid"). Angles are
+plotted in degrees, r_p1 in mm and m0 in g; the logs are SI with angles in radians.
+
+    python3 scripts/plot_study.py DIR [--trajectories linear_glide,sawtooth]
+                                      [--controllers proposed,baseline,pid | all] [--show-limits]
+
+From Python, plot_trajectory() draws one trajectory from any set of logs and plot_run()
+draws a single run.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import (KG_TO_G, M_TO_MM, RAD_TO_DEG, LogError, controller_style,  # noqa: E402
+                         np, ordered_controllers, plt, read_log)
+from matplotlib.lines import Line2D  # noqa: E402
+
+# Sec. 4.1 actuator ranges, in plot units, drawn with --show-limits.
+PAPER_LIMITS = {"rp1": (-55.5, 44.5), "m0": (-27.9, 22.5), "delta": (-1.92 * RAD_TO_DEG, 1.92 * RAD_TO_DEG)}
+
+# (column, panel title, y label, scale from SI to plot units)
+ERROR_PANELS = (
+    ("e_rho", r"(b) planar error $e_\rho$", "m", 1.0),
+    ("e_z", r"(c) depth error $e_z$", "m", 1.0),
+    ("e_theta", r"(d) pitch error $e_\theta$", "deg", RAD_TO_DEG),
+    ("xi", r"(e) hybrid error $\xi$", "deg", RAD_TO_DEG),
+)
+INPUT_PANELS = (
+    ("rp1", r"(f) movable mass $r_{p1}$", "mm", M_TO_MM),
+    ("m0", r"(g) net buoyancy $m_0$", "g", KG_TO_G),
+    ("delta", r"(h) tail angle $\delta$", "deg", RAD_TO_DEG),
+)
+
+
+def _set_3d_aspect(ax, xs, ys, zs):
+    """Equal scale on the three axes where possible; a flat extent (e.g. a path in one
+    vertical plane) is widened to 35 % of the largest so the box stays readable."""
+    spans = np.array([np.ptp(v) for v in (xs, ys, zs)], dtype=float)
+    largest = max(spans.max(), 1e-6)
+    spans = np.maximum(spans, 0.35 * largest)
+    centres = [0.5 * (np.min(v) + np.max(v)) for v in (xs, ys, zs)]
+    ax.set_xlim(centres[0] - spans[0] / 2, centres[0] + spans[0] / 2)
+    ax.set_ylim(centres[1] - spans[1] / 2, centres[1] + spans[1] / 2)
+    ax.set_zlim(centres[2] + spans[2] / 2, centres[2] - spans[2] / 2)  # depth down
+    ax.set_box_aspect(tuple(spans / largest))
+
+
+def _limit_command_axis(ax, achieved, commanded, limits, show_limits):
+    """Y range of an input panel: everything achieved, and the commands as far as they stay
+    within one actuator range (or one achieved span, if larger) of the achieved values.
+    A law may command far beyond what the actuator can reach; past that window a command
+    carries no information and would flatten the achieved curves. Returns True if clipped."""
+    lo, hi = float(np.min(achieved)), float(np.max(achieved))
+    if show_limits:
+        lo, hi = min(lo, limits[0]), max(hi, limits[1])
+    reach = max(hi - lo, limits[1] - limits[0])
+    window = (lo - reach, hi + reach)
+    c_lo, c_hi = float(np.min(commanded)), float(np.max(commanded))
+    clipped = c_lo < window[0] or c_hi > window[1]
+    y_lo, y_hi = max(min(lo, c_lo), window[0]), min(max(hi, c_hi), window[1])
+    pad = 0.05 * max(y_hi - y_lo, 1e-9)
+    ax.set_ylim(y_lo - pad, y_hi + pad)
+    return clipped
+
+
+def plot_trajectory(runs, out_path, title=None, show_limits=False):
+    """Draws one figure for one trajectory.
+
+    runs: mapping controller name -> log path or log dict (read_log()). Known names
+          (proposed, baseline, pid) get the paper's labels and fixed colours.
+    out_path: PNG file to write. Returns out_path.
+    """
+    logs = {}
+    for name, run in runs.items():
+        logs[name] = read_log(run) if isinstance(run, str) else run
+    if not logs:
+        raise LogError("no logs to plot for %s" % out_path)
+    names = ordered_controllers(list(logs))
+
+    fig = plt.figure(figsize=(14, 10), dpi=120)
+    gs = fig.add_gridspec(3, 4, height_ratios=(1, 1, 1))
+    ax3d = fig.add_subplot(gs[0:2, 0:2], projection="3d")
+    err_axes = [fig.add_subplot(gs[r, c]) for r, c in ((0, 2), (0, 3), (1, 2), (1, 3))]
+    bottom = gs[2, :].subgridspec(1, 3)
+    in_axes = [fig.add_subplot(bottom[0, i]) for i in range(3)]
+    for ax in err_axes[1:] + in_axes:
+        ax.sharex(err_axes[0])
+
+    # (a) 3-D paths. The reference is the same in every log; it is taken from the first.
+    ref = logs[names[0]]
+    all_x, all_y, all_z = [ref["x_d"]], [ref["y_d"]], [ref["z_d"]]
+    handles = [Line2D([], [], color="black", linestyle="--", linewidth=1.6, label="reference")]
+    for i, name in enumerate(names):
+        log = logs[name]
+        label, colour = controller_style(name, i)
+        ax3d.plot(log["x"], log["y"], log["z"], color=colour, linewidth=1.4)
+        ax3d.scatter(log["x"][:1], log["y"][:1], log["z"][:1], color=colour, marker="o", s=25)
+        all_x.append(log["x"])
+        all_y.append(log["y"])
+        all_z.append(log["z"])
+        handles.append(Line2D([], [], color=colour, linewidth=1.6, label=label))
+    # The reference goes on top, so it stays visible where the paths converge onto it.
+    ax3d.plot(ref["x_d"], ref["y_d"], ref["z_d"], color="black", linestyle="--", linewidth=1.6)
+    ax3d.scatter(ref["x_d"][:1], ref["y_d"][:1], ref["z_d"][:1], color="black", marker="o", s=25)
+    _set_3d_aspect(ax3d, np.concatenate(all_x), np.concatenate(all_y), np.concatenate(all_z))
+    ax3d.set_xlabel("x [m]", labelpad=10)
+    ax3d.set_ylabel("y [m]", labelpad=10)
+    ax3d.set_zlabel("z, depth [m]", labelpad=8)
+    ax3d.set_title("(a) path (o: start)")
+
+    # (b)-(e) tracking errors.
+    for ax, (col, panel, unit, scale) in zip(err_axes, ERROR_PANELS):
+        for i, name in enumerate(names):
+            _, colour = controller_style(name, i)
+            ax.plot(logs[name]["t"], logs[name][col] * scale, color=colour, linewidth=1.2)
+        ax.axhline(0.0, color="black", linewidth=0.6)
+        ax.set_title(panel)
+        ax.set_ylabel(unit)
+        ax.grid(True, alpha=0.4)
+
+    # (f)-(h) inputs, commanded dashed and achieved solid.
+    for ax, (col, panel, unit, scale) in zip(in_axes, INPUT_PANELS):
+        for i, name in enumerate(names):
+            _, colour = controller_style(name, i)
+            log = logs[name]
+            ax.plot(log["t"], log[col + "_cmd"] * scale, color=colour, linestyle="--", linewidth=1.0, alpha=0.9)
+            ax.plot(log["t"], log[col] * scale, color=colour, linewidth=1.3)
+        achieved = np.concatenate([logs[n][col] for n in names]) * scale
+        commanded = np.concatenate([logs[n][col + "_cmd"] for n in names]) * scale
+        if _limit_command_axis(ax, achieved, commanded, PAPER_LIMITS[col], show_limits):
+            ax.text(0.99, 0.97, "commands beyond the axis clipped", transform=ax.transAxes, ha="right", va="top",
+                    fontsize=8, color="dimgrey", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.5))
+        if show_limits:
+            for bound in PAPER_LIMITS[col]:
+                ax.axhline(bound, color="grey", linewidth=0.8, linestyle=":")
+        ax.set_title(panel)
+        ax.set_ylabel(unit)
+        ax.set_xlabel("t [s]")
+        ax.grid(True, alpha=0.4)
+    for ax in err_axes[2:]:
+        ax.set_xlabel("t [s]")
+
+    handles.append(Line2D([], [], color="grey", linestyle="--", linewidth=1.0, label="commanded (f-h)"))
+    handles.append(Line2D([], [], color="grey", linewidth=1.3, label="achieved (f-h)"))
+    top = 0.975
+    if title:
+        fig.suptitle(title, y=0.995, fontsize=13, fontweight="bold")
+        top = 0.955
+    rows = 1 if len(handles) <= 6 else 2
+    if rows == 2:
+        top -= 0.02
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, top + 0.005 + 0.02 * (rows - 1)),
+               ncol=-(-len(handles) // rows), frameon=False, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, top - 0.015))
+    fig.savefig(out_path)
+    plt.close(fig)
+    return out_path
+
+
+def plot_run(log_path, out_path=None, controller="proposed", title=None, show_limits=False):
+    """Figure of a single run: log_path is one log.csv; the PNG goes next to it unless
+    out_path is given. Returns the PNG path."""
+    if out_path is None:
+        out_path = os.path.join(os.path.dirname(os.path.abspath(log_path)), "plot.png")
+    return plot_trajectory({controller: log_path}, out_path, title=title, show_limits=show_limits)
+
+
+def find_trajectories(study_dir):
+    """trajectory name -> {controller name: log path}, for every DIR/<traj>/<ctrl>/log.csv."""
+    found = {}
+    for traj in sorted(os.listdir(study_dir)):
+        tdir = os.path.join(study_dir, traj)
+        if not os.path.isdir(tdir):
+            continue
+        runs = {}
+        for ctrl in sorted(os.listdir(tdir)):
+            log = os.path.join(tdir, ctrl, "log.csv")
+            if os.path.isfile(log):
+                runs[ctrl] = log
+        if runs:
+            found[traj] = runs
+    return found
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("study_dir", help="directory holding <trajectory>/<controller>/log.csv")
+    parser.add_argument("--trajectories", help="comma-separated subset, e.g. linear_glide,sawtooth")
+    parser.add_argument("--controllers", default="proposed,baseline,pid",
+                        help="comma-separated controllers to overlay, or 'all' (default: proposed,baseline,pid)")
+    parser.add_argument("--show-limits", action="store_true", help="draw the Sec. 4.1 actuator ranges in (f)-(h)")
+    args = parser.parse_args(argv)
+    chosen = None if args.controllers == "all" else [c for c in args.controllers.split(",") if c]
+
+    if not os.path.isdir(args.study_dir):
+        print("plot_study: %s is not a directory" % args.study_dir, file=sys.stderr)
+        return 2
+    found = find_trajectories(args.study_dir)
+    wanted = [t for t in args.trajectories.split(",") if t] if args.trajectories else sorted(found)
+    missing = [t for t in wanted if t not in found]
+    if missing:
+        print("plot_study: no logs for %s in %s (found: %s)" % (", ".join(missing), args.study_dir,
+                                                             ", ".join(sorted(found)) or "none"), file=sys.stderr)
+        return 2
+    if not wanted:
+        print("plot_study: no <trajectory>/<controller>/log.csv under %s" % args.study_dir, file=sys.stderr)
+        return 2
+    for traj in wanted:
+        runs = found[traj]
+        if chosen is not None:
+            absent = [c for c in chosen if c not in runs]
+            runs = {c: runs[c] for c in chosen if c in runs}
+            if not runs:
+                print("plot_study: %s: no log for any of %s" % (traj, ", ".join(chosen)), file=sys.stderr)
+                return 2
+            if absent:
+                print("plot_study: %s: no log for %s; plotting %s" % (traj, ", ".join(absent), ", ".join(runs)),
+                      file=sys.stderr)
+        out = os.path.join(args.study_dir, traj + ".png")
+        try:
+            plot_trajectory(runs, out, title="trajectory: " + traj, show_limits=args.show_limits)
+        except LogError as e:
+            print("plot_study: %s" % e, file=sys.stderr)
+            return 1
+        print(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,154 @@
+#include "glidetrack/references/reference_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "glidetrack/references/linear_glide.h"
+#include "glidetrack/references/lissajous.h"
+#include "glidetrack/references/paper_references.h"
+#include "glidetrack/references/sinusoidal.h"
+#include "glidetrack/references/waypoints.h"
+
+namespace glidetrack {
+
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+
+std::string seconds(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.9g s", t);
+  return buf;
+}
+
+// AXIS = {offset, rate, cos, sin, omega, phase}, every key optional (0).
+SinusoidAxis read_axis(const ConfigNode& node) {
+  if (!node.is_map()) node.fail("expected a map with keys offset, rate, cos, sin, omega, phase");
+  SinusoidAxis a;
+  a.offset = node.get_double_or("offset", 0.0);
+  a.rate = node.get_double_or("rate", 0.0);
+  a.cos_amplitude = node.get_double_or("cos", 0.0);
+  a.sin_amplitude = node.get_double_or("sin", 0.0);
+  a.omega = node.has("omega") ? node.get_non_negative("omega") : 0.0;
+  a.phase = node.get_double_or("phase", 0.0);
+  node.finish();
+  return a;
+}
+
+SinusoidAxis read_optional_axis(const ConfigNode& node, const std::string& key) {
+  return node.has(key) ? read_axis(node.at(key)) : SinusoidAxis{};
+}
+
+void check_pitch_axis(const ConfigNode& node, const std::string& key, const SinusoidAxis& a) {
+  if (!(a.bound() < kHalfPi))
+    (node.has(key) ? node.at(key) : node)
+        .fail("expected theta_d to stay inside (-pi/2, pi/2) rad: rate 0 and |offset| + sqrt(cos^2 + sin^2) < pi/2");
+}
+
+Eigen::Vector4d read_vector4(const ConfigNode& node, const std::string& key) {
+  const std::vector<double> v = node.get_vector(key, 4);
+  return {v[0], v[1], v[2], v[3]};
+}
+
+std::unique_ptr<Reference> read_linear(const ConfigNode& node, const std::string& name) {
+  LinearGlideParams p;
+  p.p0 = node.get_vector3("p0");
+  p.velocity = node.get_vector3("velocity");
+  p.theta = node.get_double("theta");
+  if (!(std::abs(p.theta) < kHalfPi)) node.at("theta").fail("expected |theta| < pi/2 rad");
+  return std::make_unique<LinearGlide>(p, name);
+}
+
+std::unique_ptr<Reference> read_sinusoidal(const ConfigNode& node, const std::string& name) {
+  SinusoidAxes axes;
+  axes[0] = read_optional_axis(node, "x");
+  axes[1] = read_optional_axis(node, "y");
+  axes[2] = read_optional_axis(node, "z");
+  axes[3] = read_optional_axis(node, "theta");
+  check_pitch_axis(node, "theta", axes[3]);
+  return std::make_unique<SinusoidalReference>(axes, name);
+}
+
+std::unique_ptr<Reference> read_lissajous(const ConfigNode& node, const std::string& name) {
+  LissajousParams p;
+  const std::vector<double> c = node.get_vector("centre", 2);
+  const std::vector<double> a = node.get_vector("amplitude", 2);
+  p.centre = {c[0], c[1]};
+  p.amplitude = {a[0], a[1]};
+  p.omega = node.get_non_negative("omega");
+  p.phase = node.get_double_or("phase", 0.0);
+  p.z = read_optional_axis(node, "z");
+  p.theta = read_optional_axis(node, "theta");
+  check_pitch_axis(node, "theta", p.theta);
+  return std::make_unique<LissajousReference>(p, name);
+}
+
+std::unique_ptr<Reference> read_waypoints(const ConfigNode& node, const std::string& name) {
+  const ConfigNode points_node = node.at("points");
+  if (!points_node.is_sequence()) points_node.fail("expected a sequence of [t, x, y, z, theta] rows");
+  const std::vector<ConfigNode> rows = points_node.elements();
+  if (rows.size() < 2)
+    points_node.fail("expected at least 2 waypoints, got " + std::to_string(rows.size()));
+  std::vector<Waypoint> points;
+  points.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ConfigNode& row = rows[i];
+    if (!row.is_sequence()) row.fail("expected [t, x, y, z, theta] (theta in rad)");
+    const std::vector<ConfigNode> values = row.elements();
+    if (values.size() != 5)
+      row.fail("expected 5 numbers [t, x, y, z, theta] (theta in rad), got " + std::to_string(values.size()));
+    Waypoint w;
+    w.t = values[0].as_double();
+    for (int k = 0; k < 4; ++k) w.P[k] = values[static_cast<std::size_t>(k) + 1].as_double();
+    if (!(std::abs(w.P[3]) < kHalfPi)) values[4].fail("expected |theta| < pi/2 rad");
+    if (i > 0 && !(w.t > points.back().t))
+      values[0].fail("expected times strictly increasing: " + seconds(w.t) + " after " + seconds(points.back().t));
+    points.push_back(w);
+  }
+  SplineEndConditions ends;
+  const std::string kind = node.has("end_condition") ? node.get_choice("end_condition", {"clamped", "natural"}) : "clamped";
+  ends.kind = kind == "natural" ? SplineEnd::kNatural : SplineEnd::kClamped;
+  for (const char* key : {"start_velocity", "end_velocity"}) {
+    if (!node.has(key)) continue;
+    if (ends.kind == SplineEnd::kNatural)
+      node.at(key).fail(std::string(key) + " applies to end_condition: clamped only");
+    (std::string(key) == "start_velocity" ? ends.start_velocity : ends.end_velocity) = read_vector4(node, key);
+  }
+  try {
+    return std::make_unique<WaypointReference>(std::move(points), ends, name);
+  } catch (const std::invalid_argument& e) {
+    // The points themselves were checked above; what is left is the spline leaving |theta| < pi/2.
+    points_node.fail(e.what());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Reference> read_reference(const ConfigNode& node) {
+  if (!node.is_map()) node.fail("expected a map with a key 'type'");
+  std::vector<std::string> types = named_reference_names();
+  for (const char* family : {"linear", "sinusoidal", "lissajous", "waypoints"}) types.emplace_back(family);
+  const std::string type = node.get_choice("type", types);
+
+  std::unique_ptr<Reference> ref;
+  if (type == "linear" || type == "sinusoidal" || type == "lissajous" || type == "waypoints") {
+    const std::string name = node.get_string_or("name", type);
+    try {
+      if (type == "linear") ref = read_linear(node, name);
+      else if (type == "sinusoidal") ref = read_sinusoidal(node, name);
+      else if (type == "lissajous") ref = read_lissajous(node, name);
+      else ref = read_waypoints(node, name);
+    } catch (const std::invalid_argument& e) {
+      node.fail(e.what());
+    }
+  } else {
+    ref = make_named_reference(type);
+  }
+  node.finish();
+  return ref;
+}
+
+}  // namespace glidetrack
