@@ -39,8 +39,8 @@ void GliderModel::derivative(const Vector12& x, const Input& u, Vector12& dxdt) 
   dxdt.segment<3>(0) = R * v;
   dxdt.segment<3>(3) = euler_rate_matrix(phi, theta) * w;
   dxdt.segment<3>(6) = Minv_.cwiseProduct(Mv.cross(w) + u.m0 * params_.g * k_B + F_ext);
-  // J is taken constant (J_dot = 0): the movable mass is 2 % of the displaced mass and
-  // moves slowly, so its inertia change is below the uncertainty of J (docs/notation.md).
+  // J is taken constant (J_dot = 0): the movable mass changes J2 by at most m_bar*rp1^2, 1.2 %
+  // of J2, and the J_dot*w term is below 0.1 % of its gravity moment (docs/notation.md).
   dxdt.segment<3>(9) = Jinv_.cwiseProduct(Jw.cross(w) + Mv.cross(v) + T_ext +
                                           params_.m_w * params_.g * r_w.cross(k_B) +
                                           params_.m_bar * params_.g * r_p.cross(k_B));

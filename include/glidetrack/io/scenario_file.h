@@ -8,7 +8,7 @@
 //   control_period: 0.1                         # [s] (or control_rate [Hz])
 //   actuator_limits: {delta: {min: -1, max: 1}} # optional, overrides ActuatorLimits::paper()
 //   initial_state:
-//     steady_glide: {m0: 0.02, rp1: 0.005}      # [kg], [m]; or an explicit state
+//     steady_glide: {m0: 0.02, rp1: 0.02}       # [kg], [m]; or an explicit state
 //   inputs:                                     # piecewise constant, t strictly increasing from 0
 //     - {t: 0, m0: 0.02, rp1: 0.005, delta: 0}  # [s], [kg], [m], [rad]
 //

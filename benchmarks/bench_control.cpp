@@ -1,0 +1,107 @@
+// Controller update and closed-loop run times (docs/performance.md, "Control").
+#include <benchmark/benchmark.h>
+
+#include "glidetrack/control/backstepping.h"
+#include "glidetrack/control/pid.h"
+#include "glidetrack/references/paper_references.h"
+#include "glidetrack/simulation/tracking.h"
+
+using namespace glidetrack;
+
+namespace {
+
+State gliding_state() {
+  State s;
+  s.x << 0.4, 0.3, 0.5, 0.01, -0.7, 0.6, 0.035, 0.002, 0.02, 0.0, 0.001, 0.003;
+  return s;
+}
+
+BacksteppingConfig proposed_config(BacksteppingLaw law, YawChannel yaw) {
+  BacksteppingConfig c;
+  c.errors.c = M_PI / 9.0;
+  c.law = law;
+  c.yaw = yaw;
+  return c;
+}
+
+void run_update(benchmark::State& st, Controller& c) {
+  const State s = gliding_state();
+  const LinearGlide ref = linear_glide_reference();
+  const ControlContext ctx{Input{0.005, 0.02, 0.1}, 0.01};
+  double t = 10.0;
+  for (auto _ : st) {
+    Input u = c.compute(s, ref.sample(t), t, ctx);
+    benchmark::DoNotOptimize(u);
+    t += 0.01;
+  }
+}
+
+void BM_ErrorDynamics(benchmark::State& st) {
+  const GliderModel model(miniglider_params());
+  const State s = gliding_state();
+  const ReferenceSample r = linear_glide_reference().sample(10.0);
+  ErrorSettings e;
+  for (auto _ : st) {
+    ErrorDynamics ed = error_dynamics(model, s.x, r, e);
+    benchmark::DoNotOptimize(ed);
+  }
+}
+BENCHMARK(BM_ErrorDynamics);
+
+void BM_ProposedUpdate_FullSideslip(benchmark::State& st) {
+  const GliderModel model(miniglider_params());
+  BacksteppingController c(model, proposed_config(BacksteppingLaw::kFull, YawChannel::kSideslip));
+  run_update(st, c);
+}
+BENCHMARK(BM_ProposedUpdate_FullSideslip);
+
+void BM_ProposedUpdate_SimplifiedFaithful(benchmark::State& st) {
+  const GliderModel model(miniglider_params());
+  BacksteppingController c(model, proposed_config(BacksteppingLaw::kSimplified, YawChannel::kFaithful));
+  run_update(st, c);
+}
+BENCHMARK(BM_ProposedUpdate_SimplifiedFaithful);
+
+void BM_PidUpdate(benchmark::State& st) {
+  PidController c(PidConfig{});
+  run_update(st, c);
+}
+BENCHMARK(BM_PidUpdate);
+
+// A 600 s closed-loop linear-glide run, control and RK4 at 100 Hz, no log.
+void BM_ClosedLoop600s(benchmark::State& st) {
+  const GliderModel model(miniglider_params());
+  BacksteppingController c(model, proposed_config(BacksteppingLaw::kFull, YawChannel::kSideslip));
+  const LinearGlide ref = linear_glide_reference();
+  TrackingRunSettings s;
+  s.sim.duration = 600.0;
+  s.sim.dt = 0.01;
+  s.sim.control_period = 0.01;
+  s.x0[kV1] = 0.05;
+  for (auto _ : st) {
+    TrackingResult r = run_tracking(model, c, ref, s, nullptr);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_ClosedLoop600s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+#include "glidetrack/simulation/study.h"
+
+namespace {
+
+// The whole simulation study of config/studies/paper_simulation.yaml on two threads:
+// 10 runs of 600 s, with (arg 1) or without (arg 0) the per-run CSV logs; no plotting.
+void BM_PaperSimulationStudy(benchmark::State& st) {
+  const SimulationStudy study = read_simulation_study(
+      ConfigNode::load_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/studies/paper_simulation.yaml"));
+  const std::string out = st.range(0) ? "/tmp/glidetrack_bench_study" : "";
+  for (auto _ : st) {
+    auto runs = run_study(study, out, 2);
+    benchmark::DoNotOptimize(runs);
+  }
+}
+BENCHMARK(BM_PaperSimulationStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,120 @@
+// Model, integrator and simulation-loop costs (docs/performance.md, "Model and simulation").
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+
+#include "glidetrack/integration/rk4.h"
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/io/log_columns.h"
+#include "glidetrack/model/glider_model.h"
+#include "glidetrack/model/steady_glide.h"
+#include "glidetrack/simulation/simulation.h"
+
+using namespace glidetrack;
+
+namespace {
+
+Vector12 moving_state() {
+  Vector12 x;
+  x << 0.5, -0.2, 1.0, 0.15, -0.4, 0.3, 0.06, 0.01, 0.005, 0.02, -0.05, 0.04;
+  return x;
+}
+
+// One evaluation of dX/dt of Eq. (2).
+void BM_ModelDerivative(benchmark::State& state) {
+  const GliderModel model(miniglider_params());
+  const Input u{0.01, 0.02, 0.3};
+  Vector12 x = moving_state(), d;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x.data());
+    model.derivative(x, u, d);
+    benchmark::DoNotOptimize(d.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ModelDerivative);
+
+// One classical RK4 step (four derivatives).
+void BM_Rk4Step(benchmark::State& state) {
+  const GliderModel model(miniglider_params());
+  const Input u{0.01, 0.02, 0.3};
+  auto sys = [&](const Vector12& xs, Vector12& dxs, double) { model.derivative(xs, u, dxs); };
+  const Vector12 x0 = moving_state();
+  Vector12 x = x0;
+  for (auto _ : state) {
+    x = x0;
+    benchmark::DoNotOptimize(x.data());
+    rk4_step(sys, x, 0.0, 0.01);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_Rk4Step);
+
+// Steady-glide solver and its inverse (each includes the stability eigenvalues).
+void BM_SolveSteadyGlide(benchmark::State& state) {
+  const GliderModel model(miniglider_params());
+  for (auto _ : state) {
+    const SteadyGlideResult r = solve_steady_glide(model, 0.01, 0.03);
+    benchmark::DoNotOptimize(r.glide->theta);
+  }
+}
+BENCHMARK(BM_SolveSteadyGlide)->Unit(benchmark::kMicrosecond);
+
+void BM_InverseSteadyGlide(benchmark::State& state) {
+  const GliderModel model(miniglider_params());
+  for (auto _ : state) {
+    const SteadyGlideResult r = inverse_steady_glide(model, -0.8148, 0.0412);
+    benchmark::DoNotOptimize(r.glide->m0);
+  }
+}
+BENCHMARK(BM_InverseSteadyGlide)->Unit(benchmark::kMicrosecond);
+
+// A 600 s open-loop run with RK4 at dt = 0.01 s, logging one 19-column row per control
+// period (state.range(1) in ms: 10 gives 60 001 rows, 100 gives 6 001) to a CSV file in /tmp.
+// With state.range(0) = 0 the sink formats nothing, which isolates the cost of the log.
+void BM_OpenLoopRun600s(benchmark::State& state) {
+  const GliderModel model(miniglider_params());
+  const SteadyGlide g = *solve_steady_glide(model, 0.01, 0.03).glide;
+  SimulationSettings s;
+  s.duration = 600.0;
+  s.dt = 0.01;
+  s.control_period = 1e-3 * static_cast<double>(state.range(1));
+  const bool write_csv = state.range(0) != 0;
+  const std::string path = "/tmp/glidetrack_bench_open_loop.csv";
+  Vector12 x0 = g.state();
+  x0[kTheta] += 0.2;
+  const Input u{0.01, 0.03, 0.2};
+  auto policy = [&](double, const Vector12&, const Input&) { return u; };
+  double row[kBaseLogColumns];
+  long rows = 0;
+  for (auto _ : state) {
+    SimulationResult r;
+    if (write_csv) {
+      CsvLog log(path, base_log_columns());
+      r = run_simulation(model, s, x0, u, policy, [&](double t, const Vector12& x, const Input& a, const Input& c) {
+        fill_base_row(t, x, a, c, row);
+        log.write_row(row, kBaseLogColumns);
+      });
+    } else {
+      r = run_simulation(model, s, x0, u, policy, [&](double t, const Vector12& x, const Input& a, const Input& c) {
+        fill_base_row(t, x, a, c, row);
+        benchmark::DoNotOptimize(row[1]);
+      });
+    }
+    rows = r.control_steps;
+    benchmark::DoNotOptimize(r.t_end);
+  }
+  if (write_csv) std::remove(path.c_str());
+  state.SetLabel(std::string(write_csv ? "csv to /tmp, " : "no log, ") + std::to_string(rows) + " rows");
+}
+BENCHMARK(BM_OpenLoopRun600s)
+    ->ArgNames({"csv", "period_ms"})
+    ->Args({1, 10})
+    ->Args({0, 10})
+    ->Args({1, 100})
+    ->Args({0, 100})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace

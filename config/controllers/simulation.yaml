@@ -1,0 +1,52 @@
+# Controller presets of the simulation study (paper Sec. 4.1).
+# Units: gains k_z, k_psi, k_xi [1/s^2]; k1, k2, k3 [1/s]; c [rad]; eps0, l [m].
+# PID gains map e_z [m] -> m0 [kg], e_theta [rad] -> rp1 [m], e_psi [rad] -> delta [rad].
+controllers:
+  # The proposed design (c = pi/9) with the recommended yaw channel: backstepping carried
+  # through the sideslip path (docs/control.md). Eq. (10) gains as in Sec. 4.1.
+  proposed:
+    type: backstepping
+    law: full
+    yaw: sideslip
+    c: 0.3490658503988659            # pi/9
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    sideslip: {k_psi: 0.15, k_r: 0.5, k_v: 0.5, tau_r: 1.0, tau_v: 1.0, v_min: 0.01}
+    regularisation: {eps0: 0.05, l: 0.15}
+  # The baseline backstepping design: the same with c = 0.
+  baseline:
+    type: backstepping
+    law: full
+    yaw: sideslip
+    c: 0.0
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    sideslip: {k_psi: 0.15, k_r: 0.5, k_v: 0.5, tau_r: 1.0, tau_v: 1.0, v_min: 0.01}
+    regularisation: {eps0: 0.05, l: 0.15}
+  # The paper's own laws, kept for comparison: Eq. (19) with u3 = Gamma_2 / f23.
+  proposed_faithful:
+    type: backstepping
+    law: simplified
+    yaw: faithful
+    c: 0.3490658503988659
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    regularisation: {eps0: 0.05, l: 0.15}
+  baseline_faithful:
+    type: backstepping
+    law: simplified
+    yaw: faithful
+    c: 0.0
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    regularisation: {eps0: 0.05, l: 0.15}
+  # Eq. (11) solved in full (quadratic in u3), with the faithful yaw row.
+  proposed_full_faithful:
+    type: backstepping
+    law: full
+    yaw: faithful
+    c: 0.3490658503988659
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    regularisation: {eps0: 0.05, l: 0.15}
+  pid:
+    type: pid
+    yaw: {kp: 1, ki: 0.001, kd: 1}
+    pitch: {kp: 1, ki: 0, kd: 2}
+    depth: {kp: 1, ki: 0, kd: 10}
+    regularisation: {eps0: 0.05, l: 0.15}

@@ -1,0 +1,98 @@
+// Backstepping trajectory-tracking controller of Sec. 3.1 (Eqs. 10, 11, 19) for pitch
+// and 3-D position. With c > 0 in the error settings it is the proposed design with the
+// modified error xi (Eq. 8); with c = 0 it is the baseline backstepping design (Sec. 4).
+//
+// Target dynamics (Eq. 10): zeta_i_dot = -k_i zeta_i - k_a e_a for
+// (e_a, zeta_i) = (e_z, k_z, k1), (e_psi, k_psi, k2), (xi, k_xi, k3).
+//
+// Laws:
+//  - kSimplified: the paper's Eq. (19), with f_ij evaluated under phi = 0 and
+//    eta_ddot = 0 and the f_ij the paper treats as zero ignored.
+//  - kFull: Eq. (11) solved exactly: u1 and u2 are eliminated, leaving a quadratic in
+//    u3 = delta; of its real roots the one closest to the tail angle now achieved is
+//    taken (the other root is a distant branch that would demand a jump of the tail
+//    the rate limit cannot make; closest-root keeps delta continuous in time). With no
+//    real root, the vertex (least-squares delta) is used.
+//
+// Yaw channels:
+//  - kFaithful: delta from the law above (u3 = Gamma_2 / f23 for kSimplified).
+//  - kSideslip: the tail steers through side force -> sideslip -> yaw moment
+//    (C_Fs^delta, C_MY^beta), a path that enters the yaw error at relative degree 3.
+//    Backstepping is carried through that chain: virtual yaw rate w3, virtual sway
+//    velocity v2, then delta, with first-order command filters giving the derivatives
+//    of the virtual controls (dynamic-surface / command-filtered backstepping).
+//    See docs/control.md for the derivation and why the faithful channel fails.
+//
+// In every case m0 and rp1 are solved from their rows of Eq. (11) with the tail angle
+// that will actually act over the next control period (range and rate limits applied),
+// so depth and pitch are not computed against a tail angle the actuator cannot reach.
+#pragma once
+
+#include <string>
+
+#include "glidetrack/actuators/actuators.h"
+#include "glidetrack/control/controller.h"
+#include "glidetrack/control/error_dynamics.h"
+#include "glidetrack/model/glider_model.h"
+
+namespace glidetrack {
+
+/// Gains of Eq. (10); all > 0.
+struct BacksteppingGains {
+  double k_z = 1.0, k_psi = 1.0, k_xi = 1.0;  ///< position-like gains [1/s^2]
+  double k1 = 10.0, k2 = 1.0, k3 = 2.0;       ///< velocity-like gains [1/s]
+};
+
+/// Gains of the sideslip yaw channel; all > 0.
+struct SideslipYawGains {
+  double k_psi = 0.15;   ///< yaw-error gain of the virtual yaw rate [1/s]
+  double k_r = 0.5;      ///< yaw-rate error gain [1/s]
+  double k_v = 0.5;      ///< sway-velocity error gain [1/s]
+  double tau_r = 1.0;    ///< command-filter time constant of the virtual yaw rate [s]
+  double tau_v = 1.0;    ///< command-filter time constant of the virtual sway velocity [s]
+  double v_min = 0.01;   ///< below this speed the tail has no authority and is centred [m/s]
+};
+
+enum class BacksteppingLaw { kSimplified, kFull };
+enum class YawChannel { kFaithful, kSideslip };
+
+struct BacksteppingConfig {
+  std::string name = "backstepping";
+  BacksteppingGains gains;
+  ErrorSettings errors;  ///< c = 0 gives the baseline design
+  BacksteppingLaw law = BacksteppingLaw::kFull;
+  YawChannel yaw = YawChannel::kSideslip;
+  SideslipYawGains sideslip;
+  ActuatorLimits limits = ActuatorLimits::paper();  ///< known to the law as inputs
+};
+
+/// Throws std::invalid_argument on non-positive gains or c outside [0, pi/2).
+void validate(const BacksteppingConfig& config);
+
+class BacksteppingController final : public Controller {
+ public:
+  /// The controller keeps a reference to `model`, which must outlive it.
+  BacksteppingController(const GliderModel& model, BacksteppingConfig config);
+
+  Input compute(const State& x, const ReferenceSample& ref, double t, const ControlContext& ctx) override;
+  void reset() override;
+  std::string name() const override { return config_.name; }
+
+  const BacksteppingConfig& config() const { return config_; }
+  /// Error dynamics of the last compute() (for logging and tests).
+  const ErrorDynamics& last() const { return last_; }
+
+ private:
+  double sideslip_delta(const Vector12& x, const ErrorDynamics& ed, const ControlContext& ctx);
+  double full_law_delta(const ErrorDynamics& ed, const Eigen::Vector3d& Gamma, double delta_now) const;
+
+  const GliderModel& model_;
+  BacksteppingConfig config_;
+  ErrorDynamics last_;
+  // Command-filter states of the sideslip yaw channel.
+  bool filters_ready_ = false;
+  double r_c_ = 0.0;  // filtered virtual yaw rate [rad/s]
+  double v_c_ = 0.0;  // filtered virtual sway velocity [m/s]
+};
+
+}  // namespace glidetrack

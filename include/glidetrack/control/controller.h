@@ -1,0 +1,30 @@
+// The interface shared by the tracking controllers (Sec. 3 and Sec. 4): a pure
+// function of the state estimate, the reference and time. Controllers hold gains,
+// limits and scratch memory only; they perform no I/O and allocate nothing in compute().
+#pragma once
+
+#include <string>
+
+#include "glidetrack/model/state.h"
+#include "glidetrack/references/reference.h"
+
+namespace glidetrack {
+
+/// What a controller knows of the actuators when it computes: the inputs currently
+/// achieved and the time until its next update, so a law can account for saturation.
+struct ControlContext {
+  Input achieved;              ///< actuator positions now
+  double period = 0.01;        ///< time until the next control update [s]
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Commanded inputs for the state estimate x at time t [s] with reference sample ref.
+  virtual Input compute(const State& x, const ReferenceSample& ref, double t, const ControlContext& ctx) = 0;
+  /// Clears integrators and filters before a new run.
+  virtual void reset() = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace glidetrack

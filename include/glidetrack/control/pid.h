@@ -1,0 +1,62 @@
+// PID tracking controller of Sec. 4.1: three independent loops
+//   e_psi -> delta, e_theta -> rp1, e_z -> m0.
+// Signs follow from the model (docs/control.md):
+//   m0    = +PID(e_z)      more depth wanted -> heavier (m0 > 0 sinks)
+//   rp1   = -PID(e_theta)  more pitch wanted -> mass aft (rp1 > 0 pitches nose down)
+//   delta = -PID(e_psi)    more yaw wanted   -> negative tail angle (delta > 0 turns to -psi
+//                          through the sideslip path, see docs/notation.md)
+// The derivative acts on the measured error (backward difference between updates, yaw
+// error wrapped). The integrators use conditional integration: a step that would push a
+// saturated output further into its limit is not integrated, so they do not wind up.
+#pragma once
+
+#include <string>
+
+#include "glidetrack/actuators/actuators.h"
+#include "glidetrack/control/controller.h"
+#include "glidetrack/control/tracking_errors.h"
+
+namespace glidetrack {
+
+struct PidGains {
+  double kp = 0.0, ki = 0.0, kd = 0.0;  ///< all >= 0; units: input unit per error unit (per s, times s)
+};
+
+struct PidConfig {
+  std::string name = "pid";
+  PidGains yaw{1.0, 0.001, 1.0};   ///< e_psi [rad] -> delta [rad]
+  PidGains pitch{1.0, 0.0, 2.0};   ///< e_theta [rad] -> rp1 [m]
+  PidGains depth{1.0, 0.0, 10.0};  ///< e_z [m] -> m0 [kg]
+  ErrorSettings errors;            ///< e_psi regularisation (c is unused by the law)
+  ActuatorLimits limits = ActuatorLimits::paper();
+};
+
+void validate(const PidConfig& config);
+
+/// One loop: state of the integrator and the previous error.
+struct PidLoopState {
+  double integral = 0.0;
+  double previous_error = 0.0;
+  bool has_previous = false;
+};
+
+/// One PID update with conditional-integration anti-windup. `sign` maps the loop output
+/// to the input; `error_delta` is e - e_prev (wrapped for angles). Pure function.
+double pid_update(const PidGains& g, const ChannelLimits& limits, double sign, double error, double error_delta,
+                  double dt, bool has_previous, double& integral);
+
+class PidController final : public Controller {
+ public:
+  explicit PidController(PidConfig config);
+  Input compute(const State& x, const ReferenceSample& ref, double t, const ControlContext& ctx) override;
+  void reset() override;
+  std::string name() const override { return config_.name; }
+  const PidConfig& config() const { return config_; }
+
+ private:
+  PidConfig config_;
+  PidLoopState yaw_, pitch_, depth_;
+  double last_t_ = 0.0;
+};
+
+}  // namespace glidetrack

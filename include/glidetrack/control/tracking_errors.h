@@ -1,0 +1,72 @@
+// Tracking errors of Sec. 2.2 and Sec. 3.1 (Eqs. 6-8), with the regularisation of
+// e_psi near e_rho = 0 from Sec. 4.1.
+//
+// Convention: e_psi = eta - psi, wrapped to (-pi, pi]. (The paper writes eta - psi
+// in Sec. 2.2 and psi - eta in Sec. 4.1; glidetrack uses eta - psi everywhere, so
+// that every error is "desired minus actual".)
+//
+// The functions are templates so that the controller can differentiate them exactly
+// with dual numbers (util/dual.h, util/jet.h).
+#pragma once
+
+#include <cmath>
+
+#include "glidetrack/util/dual.h"
+
+namespace glidetrack {
+
+/// Settings of the error functions.
+struct ErrorSettings {
+  double c = 3.14159265358979323846 / 9.0;  ///< weight of the planar error in xi (Eq. 8), 0 <= c < pi/2
+  double eps0 = 0.05;    ///< e_rho below which e_psi is regularised [m] (Sec. 4.1)
+  double l = 0.15;       ///< lateral offset of the two auxiliary points [m] (Sec. 4.1)
+  bool regularise = true;
+};
+
+/// Errors of Eq. (6) and their cylindrical form; angles in rad, lengths in m.
+template <typename T>
+struct TrackingErrorsT {
+  T e_x, e_y, e_z, e_theta;  ///< Eq. (6): desired minus actual
+  T e_rho;                   ///< planar error magnitude
+  T eta;                     ///< direction of the planar error, atan2(e_y, e_x)
+  T e_psi;                   ///< eta - psi (regularised when e_rho < eps0)
+  T xi;                      ///< Eq. (8) with theta_g ~= theta
+};
+using TrackingErrors = TrackingErrorsT<double>;
+
+/// Errors for pose (x, y, z, theta, psi) and reference (x_d, y_d, z_d, theta_d).
+/// The glide angle theta_g = theta - alpha is approximated by theta, as in the paper.
+template <typename T>
+TrackingErrorsT<T> tracking_errors(const T& x, const T& y, const T& z, const T& theta, const T& psi,
+                                   const T& x_d, const T& y_d, const T& z_d, const T& theta_d,
+                                   const ErrorSettings& s) {
+  constexpr double kHalfPi = 1.57079632679489661923;
+  TrackingErrorsT<T> e;
+  e.e_x = x_d - x;
+  e.e_y = y_d - y;
+  e.e_z = z_d - z;
+  e.e_theta = theta_d - theta;
+  // A 1e-9 m floor keeps d(e_rho)/dt finite at e_rho = 0; it changes e_rho by < 1e-9 m.
+  e.e_rho = sqrt(e.e_x * e.e_x + e.e_y * e.e_y + 1e-18);
+  e.eta = atan2(e.e_y, e.e_x);
+  if (s.regularise && e.e_rho < s.eps0) {
+    // Sec. 4.1: directions to the target from two points offset by l to either side.
+    // Both are measured from psi before averaging, so the mean is continuous across +-pi:
+    // for e_rho < l the two relative angles stay in (0, pi) and (-pi, 0).
+    const T ex_p = e.e_x + s.l * cos(psi + kHalfPi), ey_p = e.e_y + s.l * sin(psi + kHalfPi);
+    const T ex_m = e.e_x + s.l * cos(psi - kHalfPi), ey_m = e.e_y + s.l * sin(psi - kHalfPi);
+    const T rel_p = wrap_angle_t(atan2(ey_p, ex_p) - psi);
+    const T rel_m = wrap_angle_t(atan2(ey_m, ex_m) - psi);
+    e.e_psi = 0.5 * (rel_p + rel_m);
+  } else {
+    e.e_psi = wrap_angle_t(e.eta - psi);
+  }
+  e.xi = e.e_theta - s.c * tanh(theta) * tanh(e.e_rho * cos(e.e_psi));
+  return e;
+}
+
+/// Convenience overload for doubles.
+TrackingErrors tracking_errors(double x, double y, double z, double theta, double psi, double x_d, double y_d,
+                               double z_d, double theta_d, const ErrorSettings& s);
+
+}  // namespace glidetrack

@@ -1,0 +1,55 @@
+// The simulation study of Sec. 4: every trajectory flown by every controller from the
+// same initial state, with RMS errors (Table 2), per-run logs and a comparison with the
+// paper's numbers. Runs are independent and execute in parallel; results and files do
+// not depend on the number of threads.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glidetrack/control/controller_config.h"
+#include "glidetrack/io/config_reader.h"
+#include "glidetrack/simulation/tracking.h"
+
+namespace glidetrack {
+
+/// RMS values quoted by the paper for one (trajectory, controller).
+using PaperRow = std::map<std::string, double>;  // e_z, e_rho, e_theta, xi
+
+struct SimulationStudy {
+  std::string file;
+  std::string name;
+  std::string description;
+  VehicleParams vehicle;
+  TrackingRunSettings run;
+  std::vector<std::pair<std::string, std::shared_ptr<const Reference>>> trajectories;
+  std::vector<ControllerSpec> controllers;
+  std::map<std::string, std::map<std::string, PaperRow>> paper;  ///< trajectory -> controller -> row
+};
+
+/// Reads a study file (config/studies/*.yaml with kind: simulation).
+SimulationStudy read_simulation_study(const ConfigNode& root);
+
+struct StudyRun {
+  std::string trajectory;
+  std::string controller;
+  TrackingResult result;
+  std::string log_path;  ///< empty when no log was written
+};
+
+/// Runs every (trajectory, controller) pair on `threads` threads. If out_dir is not
+/// empty, each run writes out_dir/<trajectory>/<controller>/log.csv. Results are in
+/// trajectory-major, controller-minor order.
+std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string& out_dir, int threads);
+
+/// rms.json: {"<trajectory>": {"<controller>": {"e_z":..,"e_rho":..,"e_theta":..,"xi":..,
+/// "final_e_rho":..,"max_e_rho":..,"completed":true}}}
+std::string rms_json(const std::vector<StudyRun>& runs);
+
+/// table.md: Table 2 of this project beside the paper's, number by number, with the ratio
+/// of the proposed controller's e_rho to the better of the other two.
+std::string table_markdown(const SimulationStudy& study, const std::vector<StudyRun>& runs);
+
+}  // namespace glidetrack

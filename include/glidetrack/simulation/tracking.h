@@ -1,0 +1,44 @@
+// A closed-loop tracking run: plant, controller and reference in the simulation loop of
+// simulation.h, with the tracking errors logged and summarised as RMS values (Table 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glidetrack/control/controller.h"
+#include "glidetrack/control/tracking_errors.h"
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/simulation/simulation.h"
+
+namespace glidetrack {
+
+struct TrackingRunSettings {
+  SimulationSettings sim;
+  Vector12 x0 = Vector12::Zero();  ///< initial state
+  Input u0;                        ///< initial actuator positions
+  /// Error definition used for logging and metrics. The paper reports xi with c = pi/9
+  /// for every controller, whatever the controller's own c.
+  ErrorSettings metric_errors;
+};
+
+/// RMS of the errors over every logged sample (one per control step), and end values.
+struct TrackingMetrics {
+  double e_z = 0.0, e_rho = 0.0, e_theta = 0.0, xi = 0.0;  ///< RMS [m], [m], [rad], [rad]
+  double final_e_rho = 0.0;  ///< e_rho at the last sample [m]
+  double max_e_rho = 0.0;    ///< [m]
+  long samples = 0;
+};
+
+struct TrackingResult {
+  SimulationResult run;
+  TrackingMetrics metrics;
+};
+
+/// Columns of a tracking log: the base columns, then x_d,y_d,z_d,theta_d,e_rho,e_z,e_theta,xi,e_psi.
+std::vector<std::string> tracking_log_columns();
+
+/// Runs one closed-loop simulation. `log` may be null. The controller is reset first.
+TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
+                            const TrackingRunSettings& settings, CsvLog* log);
+
+}  // namespace glidetrack

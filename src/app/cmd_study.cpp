@@ -1,0 +1,105 @@
+// glidetrack study STUDY.yaml --out DIR [--threads N] [--no-plots]
+// Runs a study (config/studies/*.yaml): every trajectory with every controller. Writes
+// DIR/<trajectory>/<controller>/log.csv, DIR/rms.json, DIR/table.md, DIR/run.json and,
+// unless --no-plots, one figure per trajectory (scripts/plot_study.py) as DIR/<trajectory>.png.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "command_registry.h"
+#include "glidetrack/io/run_info.h"
+#include "glidetrack/io/sha256.h"
+#include "glidetrack/simulation/study.h"
+
+namespace glidetrack::app {
+
+namespace {
+
+struct StudyOptions {
+  std::string file;
+  std::string out;
+  int threads = 0;
+  bool no_plots = false;
+};
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+  f << text;
+}
+
+// Debian's interpreter carries python3-matplotlib; prefer it over others on PATH.
+std::string python_interpreter() {
+  if (const char* env = std::getenv("GLIDETRACK_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+std::string scripts_dir() {
+  if (const char* env = std::getenv("GLIDETRACK_SCRIPTS")) return env;
+  return std::string(GLIDETRACK_SOURCE_DIR) + "/scripts";
+}
+
+int run_study_command(const StudyOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationStudy study = read_simulation_study(ConfigNode::load_file(opt.file));
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::filesystem::create_directories(opt.out);
+  const std::vector<StudyRun> runs = run_study(study, opt.out, threads);
+  const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::filesystem::path out(opt.out);
+  write_text(out / "rms.json", rms_json(runs));
+  const std::string table = table_markdown(study, runs);
+  write_text(out / "table.md", table);
+  std::cout << table << "\n";
+
+  bool all_completed = true;
+  for (const StudyRun& r : runs) {
+    if (r.result.run.reason != StopReason::kCompleted) {
+      all_completed = false;
+      std::cerr << "warning: " << r.trajectory << "/" << r.controller << ": " << r.result.run.message << "\n";
+    }
+  }
+
+  int plot_status = 0;
+  if (!opt.no_plots) {
+    const std::string cmd = python_interpreter() + " \"" + scripts_dir() + "/plot_study.py\" \"" + opt.out + "\"";
+    plot_status = std::system(cmd.c_str());
+    if (plot_status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
+  }
+
+  RunInfo info;
+  info.command = "study";
+  info.arguments = command_line();
+  info.scenario = opt.file;
+  info.scenario_sha256 = sha256_file_hex(opt.file);
+  info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.integrator = study.run.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
+  info.stop_reason = all_completed ? "completed" : "non_finite";
+  info.extra_numbers.emplace_back("runs", static_cast<double>(runs.size()));
+  info.extra_numbers.emplace_back("threads", threads);
+  info.extra_numbers.emplace_back("simulation_wall_time_s", sim_wall);
+  info.extra_strings.emplace_back("plots", opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed"));
+  write_run_info(info, (out / "run.json").string());
+  std::cout << "study written to " << opt.out << " (" << runs.size() << " runs, " << sim_wall << " s simulation)\n";
+  if (!all_completed || plot_status != 0) return kExitFailure;
+  return kExitOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<StudyOptions>();
+  CLI::App* sub = app.add_subcommand("study", "Run a study: every trajectory with every controller (Table 2)");
+  sub->add_option("study", opt->file, "Study file (config/studies/*.yaml)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", opt->out, "Output directory")->required();
+  sub->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-plots", opt->no_plots, "Skip the figures");
+  return [opt]() { return run_study_command(*opt); };
+}
+
+RegisterCommand reg("study", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

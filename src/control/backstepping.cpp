@@ -1,0 +1,147 @@
+#include "glidetrack/control/backstepping.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace glidetrack {
+
+void validate(const BacksteppingConfig& c) {
+  const BacksteppingGains& g = c.gains;
+  for (double k : {g.k_z, g.k_psi, g.k_xi, g.k1, g.k2, g.k3})
+    if (!(std::isfinite(k) && k > 0.0)) throw std::invalid_argument("backstepping gains must be finite and > 0");
+  if (!(std::isfinite(c.errors.c) && c.errors.c >= 0.0 && c.errors.c < 1.57079632679489661923))
+    throw std::invalid_argument("c must lie in [0, pi/2)");
+  if (!(c.errors.eps0 > 0.0 && c.errors.l > c.errors.eps0))
+    throw std::invalid_argument("the e_psi regularisation needs 0 < eps0 < l");
+  const SideslipYawGains& s = c.sideslip;
+  for (double k : {s.k_psi, s.k_r, s.k_v, s.tau_r, s.tau_v, s.v_min})
+    if (!(std::isfinite(k) && k > 0.0)) throw std::invalid_argument("sideslip yaw gains must be finite and > 0");
+  validate(c.limits);
+}
+
+BacksteppingController::BacksteppingController(const GliderModel& model, BacksteppingConfig config)
+    : model_(model), config_(std::move(config)) {
+  validate(config_);
+}
+
+void BacksteppingController::reset() {
+  filters_ready_ = false;
+  r_c_ = v_c_ = 0.0;
+  last_ = ErrorDynamics{};
+}
+
+double BacksteppingController::full_law_delta(const ErrorDynamics& ed, const Eigen::Vector3d& G,
+                                              double delta_now) const {
+  // Eliminate u1 (row 1) and u2 (row 3) of Eq. (11); row 2 becomes c2 u3^2 + c1 u3 + c0 = 0.
+  const auto& F = ed.F;
+  const double A0 = G[0] / F(0, 0), A1 = -F(0, 2) / F(0, 0), A2 = -F(0, 3) / F(0, 0);
+  const double B0 = (G[2] - F(2, 0) * A0) / F(2, 1);
+  const double B1 = (-F(2, 0) * A1 - F(2, 2)) / F(2, 1);
+  const double B2 = (-F(2, 0) * A2 - F(2, 3)) / F(2, 1);
+  const double c0 = F(1, 0) * A0 + F(1, 1) * B0 - G[1];
+  const double c1 = F(1, 0) * A1 + F(1, 1) * B1 + F(1, 2);
+  const double c2 = F(1, 0) * A2 + F(1, 1) * B2 + F(1, 3);
+  if (std::abs(c2) <= 1e-12 * std::abs(c1)) return -c0 / c1;
+  const double disc = c1 * c1 - 4.0 * c2 * c0;
+  if (disc < 0.0) return -c1 / (2.0 * c2);
+  // Numerically stable pair of roots, then the one nearest the achieved tail angle.
+  const double qr = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
+  const double r1 = qr / c2;
+  const double r2 = qr != 0.0 ? c0 / qr : r1;
+  return std::abs(r1 - delta_now) <= std::abs(r2 - delta_now) ? r1 : r2;
+}
+
+double BacksteppingController::sideslip_delta(const Vector12& x, const ErrorDynamics& ed,
+                                              const ControlContext& ctx) {
+  const SideslipYawGains& g = config_.sideslip;
+  const Eigen::Vector3d v = x.segment<3>(6);
+  const double V = v.norm();
+  if (V < g.v_min) {
+    filters_ready_ = false;
+    return 0.0;
+  }
+  const double cphi = std::cos(x[kPhi]), sphi = std::sin(x[kPhi]), cth = std::cos(x[kTheta]);
+  const double w2 = x[kW2], w3 = x[kW3], v2 = x[kV2];
+  const Input& ua = ctx.achieved;
+  const Eigen::Vector4d w_a(ua.m0, ua.rp1, ua.delta, ua.delta * ua.delta);
+
+  // Step 1: virtual yaw rate. e_psi_dot = eta_dot - psi_dot, psi_dot = (s_phi w2 + c_phi w3) / c_theta.
+  const double psi_dot = (sphi * w2 + cphi * w3) / cth;
+  const double eta_dot = ed.zeta[1] + psi_dot;
+  const double e_psi = ed.e_a[1];
+  const double w3_des = (cth * (eta_dot + g.k_psi * e_psi) - sphi * w2) / cphi;
+  if (!filters_ready_) r_c_ = w3_des;
+  const double r_c_dot = (w3_des - r_c_) / g.tau_r;
+  const double e_r = r_c_ - w3;
+
+  // Step 2: virtual sway velocity. The yaw moment depends on v2 through beta (C_MY^beta).
+  // The Eq. (5) split at the actual state (the full law evaluates it there already).
+  const InputAffineAccel acc = config_.law == BacksteppingLaw::kFull ? ed.accel : model_.input_affine(x);
+  const double w3_dot_now = acc.drift[5] + acc.B.row(5).dot(w_a);
+  const double v2_dot_now = acc.drift[1] + acc.B.row(1).dot(w_a);
+  const double h = 1e-6 * V;
+  Vector12 xp = x, xm = x;
+  xp[kV2] += h;
+  xm[kV2] -= h;
+  Vector12 dp, dm;
+  model_.derivative(xp, ua, dp);
+  model_.derivative(xm, ua, dm);
+  const double Lambda = (dp[kW3] - dm[kW3]) / (2.0 * h);  // d(w3_dot)/d(v2)
+  if (std::abs(Lambda) < 1e-12) return 0.0;
+  const double v2_des = v2 + (r_c_dot + g.k_r * e_r - w3_dot_now) / Lambda;
+  if (!filters_ready_) v_c_ = v2_des;
+  const double v_c_dot = (v2_des - v_c_) / g.tau_v;
+  const double e_v = v_c_ - v2;
+
+  // Step 3: the tail angle that gives the wanted sway acceleration (side force C_Fs^delta).
+  const double b2 = acc.B(1, 2) + 2.0 * acc.B(1, 3) * ua.delta;
+  double delta = ua.delta;
+  if (std::abs(b2) > 1e-12) delta += (v_c_dot + g.k_v * e_v - v2_dot_now) / b2;
+
+  // Advance the command filters over one control period (exact first-order hold).
+  r_c_ += (1.0 - std::exp(-ctx.period / g.tau_r)) * (w3_des - r_c_);
+  v_c_ += (1.0 - std::exp(-ctx.period / g.tau_v)) * (v2_des - v_c_);
+  filters_ready_ = true;
+  return delta;
+}
+
+Input BacksteppingController::compute(const State& x, const ReferenceSample& ref, double /*t*/,
+                                      const ControlContext& ctx) {
+  const bool simplified = config_.law == BacksteppingLaw::kSimplified;
+  ErrorDynamicsOptions options;
+  options.assume_level = simplified;
+  options.drop_eta_ddot = simplified;
+  last_ = error_dynamics(model_, x.x, ref, config_.errors, options);
+  const ErrorDynamics& ed = last_;
+  const BacksteppingGains& k = config_.gains;
+  const auto& F = ed.F;
+
+  // Gamma_i of Eq. (11): the wanted zeta_dot minus the drift.
+  const Eigen::Vector3d Gamma(-ed.f5[0] - k.k1 * ed.zeta[0] - k.k_z * ed.e_a[0],
+                              -ed.f5[1] - k.k2 * ed.zeta[1] - k.k_psi * ed.e_a[1],
+                              -ed.f5[2] - k.k3 * ed.zeta[2] - k.k_xi * ed.e_a[2]);
+
+  double delta_cmd = 0.0;
+  if (config_.yaw == YawChannel::kSideslip) {
+    delta_cmd = sideslip_delta(x.x, ed, ctx);
+  } else if (simplified) {
+    delta_cmd = Gamma[1] / F(1, 2);  // Eq. (19)
+  } else {
+    delta_cmd = full_law_delta(ed, Gamma, ctx.achieved.delta);
+  }
+
+  // m0 and rp1 from rows 1 and 3 with the inputs that will actually act.
+  const ActuatorLimits& lim = config_.limits;
+  const double delta_eff = channel_step(lim.delta, ctx.achieved.delta, delta_cmd, ctx.period);
+  const double m0_cmd = (Gamma[0] - F(0, 2) * delta_eff - F(0, 3) * delta_eff * delta_eff) / F(0, 0);
+  double rp1_cmd = 0.0;
+  if (simplified) {
+    rp1_cmd = Gamma[2] / F(2, 1);  // Eq. (19)
+  } else {
+    const double m0_eff = channel_step(lim.m0, ctx.achieved.m0, m0_cmd, ctx.period);
+    rp1_cmd = (Gamma[2] - F(2, 0) * m0_eff - F(2, 2) * delta_eff - F(2, 3) * delta_eff * delta_eff) / F(2, 1);
+  }
+  return {m0_cmd, rp1_cmd, delta_cmd};
+}
+
+}  // namespace glidetrack

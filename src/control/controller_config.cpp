@@ -1,0 +1,103 @@
+#include "glidetrack/control/controller_config.h"
+
+#include <stdexcept>
+
+namespace glidetrack {
+
+namespace {
+
+PidGains read_pid_gains(const ConfigNode& n) {
+  n.allow_keys({"kp", "ki", "kd"});
+  PidGains g{n.get_non_negative("kp"), n.get_non_negative("ki"), n.get_non_negative("kd")};
+  n.finish();
+  return g;
+}
+
+void read_regularisation(const ConfigNode& node, ErrorSettings& e) {
+  if (!node.has("regularisation")) return;
+  const ConfigNode r = node.at("regularisation");
+  r.allow_keys({"eps0", "l"});
+  e.eps0 = r.get_positive("eps0");
+  e.l = r.get_positive("l");
+  if (!(e.l > e.eps0)) r.at("l").fail("expected l > eps0 = " + std::to_string(e.eps0) + " m");
+  r.finish();
+}
+
+}  // namespace
+
+ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& name, const ActuatorLimits& limits) {
+  ControllerSpec spec;
+  spec.name = name;
+  const std::string type = node.get_choice("type", {"backstepping", "pid"});
+  if (type == "pid") {
+    node.allow_keys({"type", "yaw", "pitch", "depth", "regularisation"});
+    spec.type = ControllerSpec::Type::kPid;
+    PidConfig& c = spec.pid;
+    c.name = name;
+    c.yaw = read_pid_gains(node.at("yaw"));
+    c.pitch = read_pid_gains(node.at("pitch"));
+    c.depth = read_pid_gains(node.at("depth"));
+    read_regularisation(node, c.errors);
+    c.limits = limits;
+    node.finish();
+    return spec;
+  }
+  node.allow_keys({"type", "law", "yaw", "c", "gains", "sideslip", "regularisation"});
+  spec.type = ControllerSpec::Type::kBackstepping;
+  BacksteppingConfig& c = spec.backstepping;
+  c.name = name;
+  c.law = node.get_choice("law", {"full", "simplified"}) == "full" ? BacksteppingLaw::kFull
+                                                                    : BacksteppingLaw::kSimplified;
+  c.yaw = node.get_choice("yaw", {"sideslip", "faithful"}) == "sideslip" ? YawChannel::kSideslip
+                                                                          : YawChannel::kFaithful;
+  c.errors.c = node.get_double("c", 0.0, 1.5707963267948966 - 1e-9);
+  const ConfigNode g = node.at("gains");
+  g.allow_keys({"k_z", "k_psi", "k_xi", "k1", "k2", "k3"});
+  c.gains = {g.get_positive("k_z"), g.get_positive("k_psi"), g.get_positive("k_xi"),
+             g.get_positive("k1"),  g.get_positive("k2"),    g.get_positive("k3")};
+  g.finish();
+  if (c.yaw == YawChannel::kSideslip) {
+    const ConfigNode s = node.at("sideslip");
+    s.allow_keys({"k_psi", "k_r", "k_v", "tau_r", "tau_v", "v_min"});
+    c.sideslip = {s.get_positive("k_psi"), s.get_positive("k_r"),   s.get_positive("k_v"),
+                  s.get_positive("tau_r"), s.get_positive("tau_v"), s.get_positive("v_min")};
+    s.finish();
+  } else if (node.has("sideslip")) {
+    node.at("sideslip").fail("expected no sideslip gains with yaw: faithful");
+  }
+  read_regularisation(node, c.errors);
+  c.limits = limits;
+  node.finish();
+  return spec;
+}
+
+std::vector<ControllerSpec> read_controller_presets(const ConfigNode& root, const std::vector<std::string>& names,
+                                                    const ActuatorLimits& limits) {
+  const ConfigNode all = root.at("controllers");
+  if (!all.is_map()) all.fail("expected a map of named controllers, got " + all.describe());
+  std::vector<ControllerSpec> specs;
+  for (const std::string& key : all.keys()) {
+    // Every preset is read and checked, so an error anywhere in the file is reported.
+    ControllerSpec s = read_controller_spec(all.at(key), key, limits);
+    for (const std::string& n : names)
+      if (n == key) specs.push_back(s);
+  }
+  for (const std::string& n : names) {
+    bool found = false;
+    for (const auto& s : specs) found = found || s.name == n;
+    if (!found) all.fail("expected a controller named '" + n + "'");
+  }
+  // Keep the order the caller asked for.
+  std::vector<ControllerSpec> ordered;
+  for (const std::string& n : names)
+    for (const auto& s : specs)
+      if (s.name == n) ordered.push_back(s);
+  return ordered;
+}
+
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const GliderModel& model) {
+  if (spec.type == ControllerSpec::Type::kPid) return std::make_unique<PidController>(spec.pid);
+  return std::make_unique<BacksteppingController>(model, spec.backstepping);
+}
+
+}  // namespace glidetrack

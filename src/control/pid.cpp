@@ -1,0 +1,58 @@
+#include "glidetrack/control/pid.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "glidetrack/model/kinematics.h"
+
+namespace glidetrack {
+
+void validate(const PidConfig& c) {
+  for (const PidGains* g : {&c.yaw, &c.pitch, &c.depth})
+    for (double k : {g->kp, g->ki, g->kd})
+      if (!(std::isfinite(k) && k >= 0.0)) throw std::invalid_argument("PID gains must be finite and >= 0");
+  validate(c.limits);
+}
+
+double pid_update(const PidGains& g, const ChannelLimits& limits, double sign, double error, double error_delta,
+                  double dt, bool has_previous, double& integral) {
+  const double derivative = (has_previous && dt > 0.0) ? error_delta / dt : 0.0;
+  const double trial_integral = integral + error * dt;
+  const double u = sign * (g.kp * error + g.ki * trial_integral + g.kd * derivative);
+  // Conditional integration: keep the integral unless the output is saturated and the
+  // error pushes it further into the limit.
+  const bool high = u > limits.max && sign * error > 0.0;
+  const bool low = u < limits.min && sign * error < 0.0;
+  if (!(high || low)) integral = trial_integral;
+  return sign * (g.kp * error + g.ki * integral + g.kd * derivative);
+}
+
+PidController::PidController(PidConfig config) : config_(std::move(config)) { validate(config_); }
+
+void PidController::reset() {
+  yaw_ = pitch_ = depth_ = PidLoopState{};
+  last_t_ = 0.0;
+}
+
+Input PidController::compute(const State& s, const ReferenceSample& ref, double t, const ControlContext& ctx) {
+  const Vector12& x = s.x;
+  const TrackingErrors e = tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], ref.P[0], ref.P[1], ref.P[2],
+                                           ref.P[3], config_.errors);
+  const double dt = yaw_.has_previous ? t - last_t_ : ctx.period;
+  last_t_ = t;
+  auto loop = [&](PidLoopState& st, const PidGains& g, const ChannelLimits& lim, double sign, double err,
+                  bool angle) {
+    const double d = angle ? wrap_angle(err - st.previous_error) : err - st.previous_error;
+    const double u = pid_update(g, lim, sign, err, d, dt, st.has_previous, st.integral);
+    st.previous_error = err;
+    st.has_previous = true;
+    return u;
+  };
+  Input u;
+  u.m0 = loop(depth_, config_.depth, config_.limits.m0, +1.0, e.e_z, false);
+  u.rp1 = loop(pitch_, config_.pitch, config_.limits.rp1, -1.0, e.e_theta, false);
+  u.delta = loop(yaw_, config_.yaw, config_.limits.delta, -1.0, e.e_psi, true);
+  return u;
+}
+
+}  // namespace glidetrack

@@ -1,0 +1,202 @@
+#include "glidetrack/simulation/study.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "glidetrack/io/scenario_file.h"
+#include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/references/reference_reader.h"
+
+namespace glidetrack {
+
+namespace {
+
+const char* const kMetricNames[] = {"e_z", "e_rho", "e_theta", "xi"};
+
+double metric(const TrackingMetrics& m, const std::string& name) {
+  if (name == "e_z") return m.e_z;
+  if (name == "e_rho") return m.e_rho;
+  if (name == "e_theta") return m.e_theta;
+  return m.xi;
+}
+
+std::string fmt(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+SimulationStudy read_simulation_study(const ConfigNode& root) {
+  root.allow_keys({"kind", "name", "description", "vehicle", "controller_presets", "controllers", "initial_state",
+                   "metrics", "trajectories", "paper", "duration", "integration", "control_period", "control_rate",
+                   "actuator_limits"});
+  SimulationStudy s;
+  s.file = root.file();
+  if (root.get_choice("kind", {"simulation"}) != "simulation") root.fail("expected kind: simulation");
+  s.name = root.get_string("name");
+  s.description = root.get_string_or("description", "");
+  s.vehicle = load_vehicle_file(root.resolve_path(root.get_string("vehicle")));
+  const GliderModel model(s.vehicle);
+  s.run.sim = read_simulation_settings(root);
+  const InitialCondition ic = read_initial_state(root.at("initial_state"), model);
+  s.run.x0 = ic.x;
+  s.run.u0 = ic.achieved;
+
+  const ConfigNode metrics = root.at("metrics");
+  metrics.allow_keys({"xi_c", "eps0", "l"});
+  s.run.metric_errors.c = metrics.get_double("xi_c", 0.0, 1.5707963267948966 - 1e-9);
+  s.run.metric_errors.eps0 = metrics.get_double_or("eps0", s.run.metric_errors.eps0);
+  s.run.metric_errors.l = metrics.get_double_or("l", s.run.metric_errors.l);
+  metrics.finish();
+
+  const std::string presets_path = root.resolve_path(root.get_string("controller_presets"));
+  std::vector<std::string> names;
+  for (const ConfigNode& n : root.at("controllers").elements()) names.push_back(n.as_string());
+  if (names.empty()) root.at("controllers").fail("expected at least one controller name");
+  s.controllers = read_controller_presets(ConfigNode::load_file(presets_path), names, s.run.sim.limits);
+
+  const ConfigNode trajs = root.at("trajectories");
+  for (const std::string& key : trajs.keys()) s.trajectories.emplace_back(key, read_reference(trajs.at(key)));
+  if (s.trajectories.empty()) trajs.fail("expected at least one trajectory");
+
+  if (root.has("paper")) {
+    const ConfigNode paper = root.at("paper");
+    for (const std::string& traj : paper.keys()) {
+      const ConfigNode t = paper.at(traj);
+      for (const std::string& ctl : t.keys()) {
+        const ConfigNode row = t.at(ctl);
+        row.allow_keys({"e_z", "e_rho", "e_theta", "xi"});
+        for (const char* m : kMetricNames) s.paper[traj][ctl][m] = row.get_non_negative(m);
+        row.finish();
+      }
+    }
+  }
+  root.finish();
+  return s;
+}
+
+std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string& out_dir, int threads) {
+  const GliderModel plant(study.vehicle);
+  std::vector<StudyRun> runs;
+  for (const auto& traj : study.trajectories)
+    for (const auto& ctl : study.controllers) runs.push_back({traj.first, ctl.name, {}, {}});
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      StudyRun& r = runs[i];
+      const std::size_t ti = i / study.controllers.size();
+      const std::size_t ci = i % study.controllers.size();
+      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], plant);
+      std::unique_ptr<CsvLog> log;
+      if (!out_dir.empty()) {
+        const std::filesystem::path dir = std::filesystem::path(out_dir) / r.trajectory / r.controller;
+        std::filesystem::create_directories(dir);
+        r.log_path = (dir / "log.csv").string();
+        log = std::make_unique<CsvLog>(r.log_path, tracking_log_columns());
+      }
+      r.result = run_tracking(plant, *controller, *study.trajectories[ti].second, study.run, log.get());
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(runs.size())));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return runs;
+}
+
+std::string rms_json(const std::vector<StudyRun>& runs) {
+  std::ostringstream o;
+  o << "{\n";
+  std::string current;
+  bool first_traj = true, first_ctl = true;
+  for (const StudyRun& r : runs) {
+    if (r.trajectory != current) {
+      if (!first_traj) o << "\n  },\n";
+      o << "  \"" << r.trajectory << "\": {\n";
+      current = r.trajectory;
+      first_traj = false;
+      first_ctl = true;
+    }
+    if (!first_ctl) o << ",\n";
+    first_ctl = false;
+    const TrackingMetrics& m = r.result.metrics;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "    \"%s\": {\"e_z\": %.6g, \"e_rho\": %.6g, \"e_theta\": %.6g, \"xi\": %.6g, "
+                  "\"final_e_rho\": %.6g, \"max_e_rho\": %.6g, \"completed\": %s}",
+                  r.controller.c_str(), m.e_z, m.e_rho, m.e_theta, m.xi, m.final_e_rho, m.max_e_rho,
+                  r.result.run.reason == StopReason::kCompleted ? "true" : "false");
+    o << buf;
+  }
+  if (!first_traj) o << "\n  }\n";
+  o << "}\n";
+  return o.str();
+}
+
+std::string table_markdown(const SimulationStudy& study, const std::vector<StudyRun>& runs) {
+  std::ostringstream o;
+  o << "# " << study.name << ": RMS tracking errors\n\n";
+  if (!study.description.empty()) o << study.description << "\n\n";
+  o << "Angles in rad, lengths in m. xi is computed with c = " << fmt(study.run.metric_errors.c, 4)
+    << " rad for every controller. Each cell reads `glidetrack (paper)`.\n"
+    << "Generated by `glidetrack study " << study.file << "`.\n";
+  for (const auto& traj : study.trajectories) {
+    const std::string& tk = traj.first;
+    o << "\n## " << tk << "\n\n| error |";
+    std::vector<const StudyRun*> row;
+    for (const StudyRun& r : runs)
+      if (r.trajectory == tk) row.push_back(&r);
+    for (const StudyRun* r : row) o << " " << r->controller << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < row.size(); ++i) o << "---|";
+    o << "\n";
+    for (const char* m : kMetricNames) {
+      o << "| " << m << " |";
+      for (const StudyRun* r : row) {
+        o << " " << fmt(metric(r->result.metrics, m));
+        const auto pt = study.paper.find(tk);
+        if (pt != study.paper.end()) {
+          const auto pc = pt->second.find(r->controller);
+          if (pc != pt->second.end()) o << " (" << fmt(pc->second.at(m)) << ")";
+        }
+        o << " |";
+      }
+      o << "\n";
+    }
+    o << "| final e_rho |";
+    for (const StudyRun* r : row) o << " " << fmt(r->result.metrics.final_e_rho, 3) << " |";
+    o << "\n| completed |";
+    for (const StudyRun* r : row) o << " " << (r->result.run.reason == StopReason::kCompleted ? "yes" : "no") << " |";
+    o << "\n";
+    // The paper's headline comparison: proposed e_rho over the better of baseline and PID.
+    const StudyRun *p = nullptr, *b = nullptr, *q = nullptr;
+    for (const StudyRun* r : row) {
+      if (r->controller == "proposed") p = r;
+      if (r->controller == "baseline") b = r;
+      if (r->controller == "pid") q = r;
+    }
+    if (p && b && q) {
+      const double ratio = p->result.metrics.e_rho / std::min(b->result.metrics.e_rho, q->result.metrics.e_rho);
+      o << "\ne_rho(proposed) / min(e_rho(baseline), e_rho(pid)) = " << fmt(ratio, 3);
+      const auto pt = study.paper.find(tk);
+      if (pt != study.paper.end() && pt->second.count("proposed") && pt->second.count("baseline") &&
+          pt->second.count("pid")) {
+        const double pr = pt->second.at("proposed").at("e_rho") /
+                          std::min(pt->second.at("baseline").at("e_rho"), pt->second.at("pid").at("e_rho"));
+        o << " (paper " << fmt(pr, 3) << ")";
+      }
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace glidetrack

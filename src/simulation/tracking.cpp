@@ -1,0 +1,71 @@
+#include "glidetrack/simulation/tracking.h"
+
+#include <array>
+#include <cmath>
+
+#include "glidetrack/io/log_columns.h"
+
+namespace glidetrack {
+
+std::vector<std::string> tracking_log_columns() {
+  std::vector<std::string> c = base_log_columns();
+  for (const char* n : {"x_d", "y_d", "z_d", "theta_d", "e_rho", "e_z", "e_theta", "xi", "e_psi"}) c.emplace_back(n);
+  return c;
+}
+
+TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
+                            const TrackingRunSettings& settings, CsvLog* log) {
+  controller.reset();
+  constexpr std::size_t kColumns = kBaseLogColumns + 9;
+  std::array<double, kColumns> row{};
+  double s_ez = 0.0, s_erho = 0.0, s_eth = 0.0, s_xi = 0.0;
+  TrackingMetrics m;
+  ReferenceSample ref;
+  const double period = settings.sim.control_period;
+
+  auto policy = [&](double t, const Vector12& x, const Input& achieved) {
+    ref = reference.sample(t);
+    State s;
+    s.x = x;
+    return controller.compute(s, ref, t, ControlContext{achieved, period});
+  };
+  auto sink = [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
+    const TrackingErrors e = tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], ref.P[0], ref.P[1], ref.P[2],
+                                             ref.P[3], settings.metric_errors);
+    s_ez += e.e_z * e.e_z;
+    s_erho += e.e_rho * e.e_rho;
+    s_eth += e.e_theta * e.e_theta;
+    s_xi += e.xi * e.xi;
+    m.final_e_rho = e.e_rho;
+    m.max_e_rho = std::max(m.max_e_rho, e.e_rho);
+    ++m.samples;
+    if (log) {
+      fill_base_row(t, x, achieved, cmd, row.data());
+      double* r = row.data() + kBaseLogColumns;
+      r[0] = ref.P[0];
+      r[1] = ref.P[1];
+      r[2] = ref.P[2];
+      r[3] = ref.P[3];
+      r[4] = e.e_rho;
+      r[5] = e.e_z;
+      r[6] = e.e_theta;
+      r[7] = e.xi;
+      r[8] = e.e_psi;
+      log->write_row(row.data(), row.size());
+    }
+  };
+  TrackingResult out;
+  out.run = run_simulation(plant, settings.sim, settings.x0, settings.u0, policy, sink);
+  if (m.samples > 0) {
+    const double n = static_cast<double>(m.samples);
+    m.e_z = std::sqrt(s_ez / n);
+    m.e_rho = std::sqrt(s_erho / n);
+    m.e_theta = std::sqrt(s_eth / n);
+    m.xi = std::sqrt(s_xi / n);
+  }
+  out.metrics = m;
+  if (log) log->flush();
+  return out;
+}
+
+}  // namespace glidetrack

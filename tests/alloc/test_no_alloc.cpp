@@ -1,0 +1,227 @@
+// Hot loops allocate nothing: the model derivative, one RK4 step, and a whole simulation
+// run with a pre-built policy and a sink writing into preallocated memory. Global operator
+// new is replaced in this executable by a counting version; each test counts the
+// allocations made between two points after a warm-up call.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "glidetrack/integration/dopri5.h"
+#include "glidetrack/integration/rk4.h"
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/model/glider_model.h"
+#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/control/backstepping.h"
+#include "glidetrack/control/pid.h"
+#include "glidetrack/references/paper_references.h"
+#include "glidetrack/simulation/tracking.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+
+void* counted_aligned_alloc(std::size_t n, std::align_val_t al) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  void* p = nullptr;
+  const std::size_t a = std::max(static_cast<std::size_t>(al), sizeof(void*));
+  if (posix_memalign(&p, a, n == 0 ? 1 : n) != 0) throw std::bad_alloc();
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted_alloc(n); }
+void* operator new[](std::size_t n) { return counted_alloc(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new(std::size_t n, std::align_val_t al) { return counted_aligned_alloc(n, al); }
+void* operator new[](std::size_t n, std::align_val_t al) { return counted_aligned_alloc(n, al); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace glidetrack;
+
+namespace {
+
+long allocations() { return g_allocations.load(std::memory_order_relaxed); }
+
+Vector12 moving_state() {
+  Vector12 x;
+  x << 0.5, -0.2, 1.0, 0.15, -0.4, 0.3, 0.06, 0.01, 0.005, 0.02, -0.05, 0.04;
+  return x;
+}
+
+// A proportional pitch and depth law, built before the run: it holds its gains only.
+struct PrebuiltPolicy {
+  double theta_d = -0.6, z_d = 5.0;
+  Input operator()(double, const Vector12& x, const Input&) const {
+    return {0.01 * (z_d - x[kZ]), -0.05 * (theta_d - x[kTheta]), 0.2};
+  }
+};
+
+}  // namespace
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  // Given the counting operator new, when a vector is allocated, then the counter moves
+  const long before = allocations();
+  auto* v = new std::vector<double>(100);
+  const long after = allocations();
+  delete v;
+  EXPECT_GE(after - before, 2);
+}
+
+TEST(NoAllocation, ModelDerivative) {
+  const GliderModel model(miniglider_params());
+  const Input u{0.01, 0.02, 0.3};
+  Vector12 x = moving_state(), d;
+  model.derivative(x, u, d);  // warm-up
+  const long before = allocations();
+  for (int i = 0; i < 1000; ++i) {
+    x[kTheta] += 1e-4;
+    model.derivative(x, u, d);
+  }
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_TRUE(d.allFinite());
+}
+
+TEST(NoAllocation, Rk4Step) {
+  const GliderModel model(miniglider_params());
+  const Input u{0.01, 0.02, 0.3};
+  Vector12 x = moving_state();
+  auto sys = [&](const Vector12& xs, Vector12& dxs, double) { model.derivative(xs, u, dxs); };
+  rk4_step(sys, x, 0.0, 0.01);  // warm-up
+  const long before = allocations();
+  for (int i = 1; i <= 1000; ++i) rk4_step(sys, x, 0.01 * i, 0.01);
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_TRUE(x.allFinite());
+}
+
+TEST(NoAllocation, WholeRk4SimulationRun) {
+  // Given a model, settings, a pre-built policy and a preallocated log buffer
+  const GliderModel model(miniglider_params());
+  SimulationSettings s;
+  s.duration = 60.0;
+  s.dt = 0.01;
+  s.control_period = 0.1;
+  const std::size_t rows = static_cast<std::size_t>(std::lround(s.duration / s.control_period)) + 1;
+  std::vector<std::array<double, 19>> buffer(rows);
+  std::size_t written = 0;
+  const PrebuiltPolicy policy;
+  auto sink = [&](double t, const Vector12& x, const Input& a, const Input& c) {
+    auto& row = buffer[written++];
+    row[0] = t;
+    for (int i = 0; i < 12; ++i) row[1 + i] = x[i];
+    row[13] = a.m0, row[14] = a.rp1, row[15] = a.delta;
+    row[16] = c.m0, row[17] = c.rp1, row[18] = c.delta;
+  };
+  // Warm-up run (first use of any lazily initialised state)
+  run_simulation(model, s, moving_state(), Input{}, policy, sink);
+  written = 0;
+  // When the whole loop runs again
+  const long before = allocations();
+  const SimulationResult r = run_simulation(model, s, moving_state(), Input{}, policy, sink);
+  const long used = allocations() - before;
+  // Then it allocated nothing, and it did run to the end
+  EXPECT_EQ(used, 0);
+  EXPECT_EQ(r.reason, StopReason::kCompleted);
+  EXPECT_EQ(written, rows);
+}
+
+TEST(NoAllocation, WholeDopri5SimulationRun) {
+  const GliderModel model(miniglider_params());
+  SimulationSettings s;
+  s.duration = 20.0;
+  s.dt = 0.1;
+  s.control_period = 0.1;
+  s.integrator = IntegratorKind::kDopri5;
+  s.tolerances = {1e-9, 1e-9};
+  long samples = 0;
+  const PrebuiltPolicy policy;
+  auto sink = [&](double, const Vector12&, const Input&, const Input&) { ++samples; };
+  run_simulation(model, s, moving_state(), Input{}, policy, sink);
+  const long before = allocations();
+  const SimulationResult r = run_simulation(model, s, moving_state(), Input{}, policy, sink);
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(r.reason, StopReason::kCompleted);
+}
+
+TEST(NoAllocation, CsvLogWriteRow) {
+  const std::string path = ::testing::TempDir() + "glidetrack_alloc_log.csv";
+  CsvLog log(path, std::vector<std::string>(19, "c"));
+  std::array<double, 19> row{};
+  log.write_row(row.data(), row.size());  // warm-up: the stream buffer is set up here
+  const long before = allocations();
+  for (int i = 0; i < 1000; ++i) {
+    row[0] = 0.01 * i;
+    row[5] = -1.0 / (i + 1);
+    log.write_row(row.data(), row.size());
+  }
+  EXPECT_EQ(allocations() - before, 0);
+  log.flush();
+  std::remove(path.c_str());
+}
+
+TEST(NoAllocation, ControllerUpdates) {
+  // Given each controller built before the loop
+  const GliderModel model(miniglider_params());
+  BacksteppingConfig full;
+  full.errors.c = M_PI / 9.0;
+  BacksteppingConfig simplified = full;
+  simplified.law = BacksteppingLaw::kSimplified;
+  simplified.yaw = YawChannel::kFaithful;
+  BacksteppingController a(model, full), b(model, simplified);
+  PidController pid(PidConfig{});
+  const LinearGlide ref = linear_glide_reference();
+  State s;
+  s.x = moving_state();
+  const ControlContext ctx{Input{0.005, 0.02, 0.1}, 0.01};
+  for (Controller* c : {static_cast<Controller*>(&a), static_cast<Controller*>(&b), static_cast<Controller*>(&pid)}) {
+    c->compute(s, ref.sample(0.0), 0.0, ctx);  // warm-up
+    // When it computes 1000 updates, then nothing is allocated
+    const long before = allocations();
+    Input u;
+    for (int i = 1; i <= 1000; ++i) u = c->compute(s, ref.sample(0.01 * i), 0.01 * i, ctx);
+    EXPECT_EQ(allocations() - before, 0) << c->name();
+    EXPECT_TRUE(std::isfinite(u.m0) && std::isfinite(u.rp1) && std::isfinite(u.delta));
+  }
+}
+
+TEST(NoAllocation, ClosedLoopTrackingRun) {
+  const GliderModel model(miniglider_params());
+  BacksteppingConfig cfg;
+  cfg.errors.c = M_PI / 9.0;
+  BacksteppingController c(model, cfg);
+  const LinearGlide ref = linear_glide_reference();
+  TrackingRunSettings s;
+  s.sim.duration = 20.0;
+  s.x0[kV1] = 0.05;
+  run_tracking(model, c, ref, s, nullptr);  // warm-up
+  const long before = allocations();
+  const TrackingResult r = run_tracking(model, c, ref, s, nullptr);
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(r.run.reason, StopReason::kCompleted);
+}
