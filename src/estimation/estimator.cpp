@@ -1,0 +1,184 @@
+#include "glidetrack/estimation/estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "glidetrack/model/kinematics.h"
+
+namespace glidetrack {
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+std::string check(const EstimatorParams& p) {
+  if (std::string m = check(p.kf); !m.empty()) return "kalman_filter: " + m;
+  if (std::string m = check(p.observer); !m.empty()) return "observer: " + m;
+  if (!non_negative(p.tag_timeout)) return "expected tag_timeout >= 0";
+  if (!positive(p.imu_timeout)) return "expected imu_timeout > 0";
+  if (!positive(p.depth_timeout)) return "expected depth_timeout > 0";
+  if (!non_negative(p.yaw_offset_time_constant)) return "expected yaw_offset_time_constant >= 0";
+  if (!positive(p.max_dt)) return "expected max_dt > 0";
+  return {};
+}
+
+namespace {
+const EstimatorParams& checked(const EstimatorParams& p) {
+  if (std::string m = check(p); !m.empty()) throw std::invalid_argument("estimator: " + m);
+  return p;
+}
+}  // namespace
+
+Estimator::Estimator(const GliderModel& model, const EstimatorParams& params)
+    : params_(checked(params)), kf_(params_.kf), observer_(model, params_.observer) {
+  reset(State{});
+}
+
+void Estimator::reset(const State& initial, double t0) {
+  if (!initial.x.allFinite() || !std::isfinite(t0))
+    throw std::invalid_argument("estimator: the initial state and time must be finite");
+  kf_.reset(initial.p_I(), initial.psi());
+  observer_.reset(initial.v_B(), initial.p_I());
+  roll_pitch_ = initial.euler().head<2>();
+  w_B_ = initial.w_B();
+  imu_yaw_ = 0.0;
+  z_meas_ = initial.x[kZ];
+  have_imu_ = have_depth_ = false;
+  yaw_offset_ = 0.0;
+  yaw_offset_valid_ = false;
+  u_ = Input{};
+  est_ = Estimate{};
+  est_.t = t0;
+  est_.x = initial;
+  est_.x.x[kPsi] = wrap_angle(initial.psi());
+  est_.sigma = kf_.P().diagonal().head<4>().cwiseSqrt();
+  last_good_ = est_.x;
+}
+
+const Estimate& Estimator::update(const MeasurementBundle& y, const Input& u, double dt) {
+  EstimatorHealth& h = est_.health;
+  h.tags_accepted = h.tags_gated = h.nonfinite_rejected = 0;
+  h.input_rejected = h.dt_rejected = h.dt_clamped = h.recovered = false;
+
+  double step = 0.0;
+  if (!(std::isfinite(dt) && dt >= 0.0)) {
+    h.dt_rejected = true;
+  } else {
+    step = std::min(dt, params_.max_dt);
+    h.dt_clamped = dt > params_.max_dt;
+    est_.t += dt;
+    h.time_since_tag += dt;
+    h.time_since_imu += dt;
+    h.time_since_depth += dt;
+  }
+
+  // 1. Accept finite samples only; a rejected one counts as not arrived.
+  bool imu_now = false;
+  if (y.imu.valid) {
+    if (y.imu.euler.allFinite() && y.imu.w_B.allFinite()) {
+      roll_pitch_ = y.imu.euler.head<2>();
+      imu_yaw_ = y.imu.euler[2];
+      w_B_ = y.imu.w_B;
+      have_imu_ = imu_now = true;
+      h.time_since_imu = 0.0;
+    } else {
+      ++h.nonfinite_rejected;
+    }
+  }
+  const double z_previous = z_meas_;
+  const bool depth_was_stale = h.depth_stale;
+  bool depth_now = false;
+  if (y.depth.valid) {
+    if (std::isfinite(y.depth.z)) {
+      z_meas_ = y.depth.z;
+      have_depth_ = depth_now = true;
+      h.time_since_depth = 0.0;
+    } else {
+      ++h.nonfinite_rejected;
+    }
+  }
+  if (std::isfinite(u.m0) && std::isfinite(u.delta)) {
+    u_ = u;
+  } else {
+    h.input_rejected = true;
+  }
+  h.imu_stale = !have_imu_ || h.time_since_imu > params_.imu_timeout;
+  h.depth_stale = !have_depth_ || h.time_since_depth > params_.depth_timeout;
+
+  // 2.-3. Propagation.
+  if (step > 0.0) {
+    kf_.predict(step);
+    ObserverInput in;
+    in.euler << roll_pitch_, kf_.x()[kKfPsi];
+    in.w_B = w_B_;
+    in.m0 = u_.m0;
+    in.delta = u_.delta;
+    in.z_start = depth_was_stale ? z_meas_ : z_previous;
+    in.z_end = z_meas_;
+    in.depth_valid = !h.depth_stale;
+    observer_.step(in, step);
+  }
+
+  // 4. Measurement updates.
+  if (y.camera.valid) {
+    const int n = std::clamp(y.camera.count, 0, kMaxTagFixes);
+    for (int i = 0; i < n; ++i) {
+      switch (kf_.update_tag(y.camera.fixes[i].p_I, y.camera.fixes[i].psi)) {
+        case TagKalmanFilter::Update::kAccepted: ++h.tags_accepted; break;
+        case TagKalmanFilter::Update::kRejectedGate: ++h.tags_gated; break;
+        case TagKalmanFilter::Update::kRejectedNonFinite: ++h.nonfinite_rejected; break;
+      }
+    }
+  }
+  if (h.tags_accepted > 0) h.time_since_tag = 0.0;
+  if (depth_now) kf_.update_depth(z_meas_);
+  h.nonfinite_total += h.nonfinite_rejected;
+
+  // 5. Mode of Sec. 5.3.
+  h.tags_fresh = h.time_since_tag <= params_.tag_timeout;
+  h.dead_reckoning = !h.tags_fresh;
+  if (h.tags_fresh) {
+    observer_.set_planar_position(kf_.x().head<2>());
+    if (imu_now && h.tags_accepted > 0) {
+      const double e = wrap_angle(kf_.x()[kKfPsi] - imu_yaw_ - yaw_offset_);
+      const double tau = params_.yaw_offset_time_constant;
+      const double a = !yaw_offset_valid_ ? 1.0 : (step > 0.0 ? step / (tau + step) : 0.0);
+      yaw_offset_ = wrap_angle(yaw_offset_ + a * e);
+      yaw_offset_valid_ = true;
+    }
+  } else {
+    const Eigen::Matrix3d R = rotation_ib(roll_pitch_[0], roll_pitch_[1], kf_.x()[kKfPsi]);
+    const Eigen::Vector3d v_I = R * observer_.v_B();
+    kf_.assign_planar(observer_.b_I().head<2>(), v_I.head<2>());
+    if (!h.imu_stale && yaw_offset_valid_) {
+      const double psi_rate = euler_rate_matrix(roll_pitch_[0], roll_pitch_[1]).row(2).dot(w_B_);
+      kf_.assign_yaw(imu_yaw_ + yaw_offset_, psi_rate);
+    }
+  }
+
+  // Output, with the last line of defence against non-finite internals.
+  State& s = est_.x;
+  s.p_I() = kf_.x().head<3>();
+  s.x[kPhi] = roll_pitch_[0];
+  s.x[kTheta] = roll_pitch_[1];
+  s.x[kPsi] = kf_.x()[kKfPsi];
+  s.v_B() = observer_.v_B();
+  s.w_B() = w_B_;
+  est_.sigma = kf_.P().diagonal().head<4>().cwiseMax(0.0).cwiseSqrt();
+  if (!s.x.allFinite() || !kf_.P().allFinite() || !observer_.state().allFinite() || !est_.sigma.allFinite()) {
+    kf_.reset(last_good_.p_I(), last_good_.psi());
+    observer_.reset(last_good_.v_B(), last_good_.p_I());
+    s = last_good_;
+    est_.sigma = kf_.P().diagonal().head<4>().cwiseSqrt();
+    h.recovered = true;
+  } else {
+    last_good_ = s;
+  }
+  return est_;
+}
+
+}  // namespace glidetrack

@@ -1,0 +1,111 @@
+// The estimator's hot path allocates nothing. This file replaces the global operator new of the
+// test_estimation executable to count heap allocations inside a measured window.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "pipeline_fixture.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+
+void* counted_alloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* counted_aligned_alloc(std::size_t n, std::align_val_t a) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t align = static_cast<std::size_t>(a);
+  const std::size_t size = ((n == 0 ? 1 : n) + align - 1) / align * align;
+  if (void* p = std::aligned_alloc(align, size)) return p;
+  throw std::bad_alloc();
+}
+
+// Counts allocations made while alive.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+}  // namespace
+
+void* operator new(std::size_t n) { return counted_alloc(n); }
+void* operator new[](std::size_t n) { return counted_alloc(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted_alloc(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted_alloc(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned_alloc(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned_alloc(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace glidetrack;
+using namespace glidetrack::test;
+
+TEST(EstimatorAllocation, CounterSeesAnAllocation) {
+  // The counter itself works: a vector that grows allocates.
+  AllocationCounter c;
+  std::vector<int>* v = new std::vector<int>(100);
+  delete v;
+  EXPECT_GE(c.count(), 2);
+}
+
+TEST(EstimatorAllocation, SensingAndEstimatorUpdatesAllocateNothing) {
+  // Given the sensors, the estimator and the plant, all built before the window
+  const GliderModel plant(miniglider_params());
+  SensorSuite sensors(default_sensors(), paper_tank(), 5);
+  Estimator est(plant, default_estimator());
+  const YoYoSpiral spiral;
+  Vector12 x = spiral.initial_state(plant);
+  State s0;
+  s0.x = x;
+  est.reset(s0);
+  const Input u = spiral.at(0.0);
+  int fixes = 0, dead_reckoning = 0;
+  long allocations = 0;
+  {
+    // When 2000 cycles (200 s) of sampling, faults, plant steps and updates run
+    AllocationCounter c;
+    for (int k = 0; k < 2000; ++k) {
+      const double t = 0.1 * k;
+      MeasurementBundle y = sensors.sample(t, x);
+      if (k % 500 > 400) y.camera.valid = false;  // gaps, to exercise dead reckoning
+      if (k % 97 == 0) y.imu.euler[0] = std::nan("");
+      const Estimate& e = est.update(y, u, 0.1);
+      fixes += e.health.tags_accepted;
+      dead_reckoning += e.health.dead_reckoning;
+      for (int i = 0; i < 10; ++i)
+        rk4_step([&](const Vector12& xs, Vector12& d, double) { plant.derivative(xs, u, d); }, x, t, 0.01);
+    }
+    allocations = c.count();
+  }
+  // Then nothing was allocated, and the run did exercise tag updates and dead reckoning
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(fixes, 100);
+  EXPECT_GT(dead_reckoning, 50);
+}
