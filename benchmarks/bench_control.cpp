@@ -105,3 +105,21 @@ void BM_PaperSimulationStudy(benchmark::State& st) {
 BENCHMARK(BM_PaperSimulationStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+
+#include "glidetrack/simulation/experiment.h"
+
+namespace {
+
+// The whole experiment study of config/studies/paper_experiment.yaml (60 trials of 420 s at
+// 10 Hz control) on two threads, without logs or plots.
+void BM_PaperExperimentStudy(benchmark::State& st) {
+  const ExperimentStudy study = read_experiment_study(
+      ConfigNode::load_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/studies/paper_experiment.yaml"));
+  for (auto _ : st) {
+    auto runs = run_experiment_study(study, "", 2);
+    benchmark::DoNotOptimize(runs);
+  }
+}
+BENCHMARK(BM_PaperExperimentStudy)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+}  // namespace

@@ -78,3 +78,73 @@ def ordered_controllers(names):
     """The paper's controllers first, in the paper's order, then any others alphabetically."""
     known = [c for c in CONTROLLER_ORDER if c in names]
     return known + sorted(n for n in names if n not in CONTROLLERS)
+
+
+# Extra columns of an experiment-study trial log (after LOG_COLUMNS): the estimate (same
+# 12 state names with _hat), the sensor samples of the cycle (NaN when none arrived), the
+# estimator's health and the water current (inertial, m/s).
+STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "w1", "w2", "w3")
+EXPERIMENT_COLUMNS = tuple(LOG_COLUMNS) + tuple(n + "_hat" for n in STATE_NAMES) + (
+    "imu_phi", "imu_theta", "imu_psi", "depth_meas", "tag_count", "tag_x", "tag_y", "tag_z", "tag_psi",
+    "dead_reckoning", "time_since_tag", "current_x", "current_y", "current_z")
+
+
+def rotation_zyx(phi, theta, psi):
+    """Body-to-inertial rotation matrices R = Rz(psi) Ry(theta) Rx(phi) (ZYX Euler angles,
+    rad) for arrays of angles: returns an array of shape (N, 3, 3)."""
+    phi, theta, psi = (np.atleast_1d(np.asarray(a, dtype=float)) for a in (phi, theta, psi))
+    cf, sf = np.cos(phi), np.sin(phi)
+    ct, st = np.cos(theta), np.sin(theta)
+    cp, sp = np.cos(psi), np.sin(psi)
+    r = np.empty(phi.shape + (3, 3))
+    r[:, 0, 0] = cp * ct
+    r[:, 0, 1] = cp * st * sf - sp * cf
+    r[:, 0, 2] = cp * st * cf + sp * sf
+    r[:, 1, 0] = sp * ct
+    r[:, 1, 1] = sp * st * sf + cp * cf
+    r[:, 1, 2] = sp * st * cf - cp * sf
+    r[:, 2, 0] = -st
+    r[:, 2, 1] = ct * sf
+    r[:, 2, 2] = ct * cf
+    return r
+
+
+def body_to_inertial(phi, theta, psi, v1, v2, v3):
+    """R(phi, theta, psi) v_B for arrays of angles and body-frame components: returns the
+    inertial components as an array of shape (N, 3)."""
+    v = np.stack([np.atleast_1d(np.asarray(a, dtype=float)) for a in (v1, v2, v3)], axis=-1)
+    return np.einsum("nij,nj->ni", rotation_zyx(phi, theta, psi), v)
+
+
+def true_spans(t, mask):
+    """(t_start, t_end) of each run of consecutive True samples of mask. A sample stands for
+    the interval up to the next one, so a span ends at the first sample after the run (or at
+    the last sample)."""
+    t = np.asarray(t, dtype=float)
+    m = np.asarray(mask, dtype=bool)
+    spans = []
+    if m.size == 0:
+        return spans
+    edges = np.flatnonzero(np.diff(m.astype(np.int8)))
+    starts = ([0] if m[0] else []) + [i + 1 for i in edges if not m[i]]
+    ends = [i + 1 for i in edges if m[i]] + ([m.size - 1] if m[-1] else [])
+    for s, e in zip(starts, ends):
+        spans.append((t[s], t[min(e, m.size - 1)]))
+    return spans
+
+
+def shade_spans(ax, t, mask, **style):
+    """Shades ax over every run of True samples of mask (see true_spans); returns the count."""
+    kw = dict(color="0.85", alpha=0.6, linewidth=0, zorder=0)
+    kw.update(style)
+    spans = true_spans(t, mask)
+    for s, e in spans:
+        ax.axvspan(s, e, **kw)
+    return len(spans)
+
+
+def rms(values):
+    """Root mean square of the finite entries of values (NaN if there are none)."""
+    a = np.asarray(values, dtype=float)
+    a = a[np.isfinite(a)]
+    return float(np.sqrt(np.mean(a * a))) if a.size else float("nan")

@@ -12,6 +12,7 @@
 #include "command_registry.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
+#include "glidetrack/simulation/experiment.h"
 #include "glidetrack/simulation/study.h"
 
 namespace glidetrack::app {
@@ -44,29 +45,54 @@ std::string scripts_dir() {
 
 int run_study_command(const StudyOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
-  const SimulationStudy study = read_simulation_study(ConfigNode::load_file(opt.file));
+  const ConfigNode root = ConfigNode::load_file(opt.file);
+  const std::string kind = root.get_choice("kind", {"simulation", "experiment"});
   const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::filesystem::create_directories(opt.out);
-  const std::vector<StudyRun> runs = run_study(study, opt.out, threads);
-  const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
   const std::filesystem::path out(opt.out);
-  write_text(out / "rms.json", rms_json(runs));
-  const std::string table = table_markdown(study, runs);
+  std::string table, script;
+  std::size_t n_runs = 0;
+  bool all_completed = true;
+  IntegratorKind integrator = IntegratorKind::kRk4;
+  if (kind == "simulation") {
+    const SimulationStudy study = read_simulation_study(root);
+    const std::vector<StudyRun> runs = run_study(study, opt.out, threads);
+    write_text(out / "rms.json", rms_json(runs));
+    table = table_markdown(study, runs);
+    for (const StudyRun& r : runs) {
+      if (r.result.run.reason != StopReason::kCompleted) {
+        all_completed = false;
+        std::cerr << "warning: " << r.trajectory << "/" << r.controller << ": " << r.result.run.message << "\n";
+      }
+    }
+    n_runs = runs.size();
+    integrator = study.run.sim.integrator;
+    script = "plot_study.py";
+  } else {
+    const ExperimentStudy study = read_experiment_study(root);
+    const std::vector<ExperimentRun> runs = run_experiment_study(study, opt.out, threads);
+    write_text(out / "rms.json", experiment_rms_json(runs));
+    table = experiment_table_markdown(study, runs);
+    for (const ExperimentRun& r : runs) {
+      for (std::size_t k = 0; k < r.trials.size(); ++k) {
+        if (!r.trials[k].completed) {
+          all_completed = false;
+          std::cerr << "warning: " << r.trajectory << "/" << r.controller << " trial " << k << ": " << r.trials[k].message
+                    << "\n";
+        }
+      }
+      n_runs += r.trials.size();
+    }
+    integrator = study.settings.sim.integrator;
+    script = "plot_experiment.py";
+  }
+  const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_text(out / "table.md", table);
   std::cout << table << "\n";
 
-  bool all_completed = true;
-  for (const StudyRun& r : runs) {
-    if (r.result.run.reason != StopReason::kCompleted) {
-      all_completed = false;
-      std::cerr << "warning: " << r.trajectory << "/" << r.controller << ": " << r.result.run.message << "\n";
-    }
-  }
-
   int plot_status = 0;
   if (!opt.no_plots) {
-    const std::string cmd = python_interpreter() + " \"" + scripts_dir() + "/plot_study.py\" \"" + opt.out + "\"";
+    const std::string cmd = python_interpreter() + " \"" + scripts_dir() + "/" + script + "\" \"" + opt.out + "\"";
     plot_status = std::system(cmd.c_str());
     if (plot_status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
   }
@@ -77,14 +103,15 @@ int run_study_command(const StudyOptions& opt) {
   info.scenario = opt.file;
   info.scenario_sha256 = sha256_file_hex(opt.file);
   info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  info.integrator = study.run.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
+  info.integrator = integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
   info.stop_reason = all_completed ? "completed" : "non_finite";
-  info.extra_numbers.emplace_back("runs", static_cast<double>(runs.size()));
+  info.extra_strings.emplace_back("kind", kind);
+  info.extra_numbers.emplace_back("runs", static_cast<double>(n_runs));
   info.extra_numbers.emplace_back("threads", threads);
   info.extra_numbers.emplace_back("simulation_wall_time_s", sim_wall);
   info.extra_strings.emplace_back("plots", opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed"));
   write_run_info(info, (out / "run.json").string());
-  std::cout << "study written to " << opt.out << " (" << runs.size() << " runs, " << sim_wall << " s simulation)\n";
+  std::cout << "study written to " << opt.out << " (" << n_runs << " runs, " << sim_wall << " s simulation)\n";
   if (!all_completed || plot_status != 0) return kExitFailure;
   return kExitOk;
 }

@@ -102,7 +102,9 @@ double BacksteppingController::sideslip_delta(const Vector12& x, const ErrorDyna
   r_c_ += (1.0 - std::exp(-ctx.period / g.tau_r)) * (w3_des - r_c_);
   v_c_ += (1.0 - std::exp(-ctx.period / g.tau_v)) * (v2_des - v_c_);
   filters_ready_ = true;
-  return delta;
+  // At low speed b2 ~ V^2 makes the inversion ask for far more than the tail has; the
+  // command is kept within the range the law is told about.
+  return clamp_to_range(config_.limits.delta, delta);
 }
 
 Input BacksteppingController::compute(const State& x, const ReferenceSample& ref, double /*t*/,

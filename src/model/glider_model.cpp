@@ -46,6 +46,12 @@ void GliderModel::derivative(const Vector12& x, const Input& u, Vector12& dxdt) 
                                           params_.m_bar * params_.g * r_p.cross(k_B));
 }
 
+void GliderModel::derivative(const Vector12& x, const Input& u, const Eigen::Vector3d& current_I,
+                             Vector12& dxdt) const {
+  derivative(x, u, dxdt);
+  dxdt.segment<3>(0) += current_I;
+}
+
 Vector12 GliderModel::derivative(const State& s, const Input& u) const {
   Vector12 d;
   derivative(s.x, u, d);

@@ -13,13 +13,34 @@ std::vector<std::string> tracking_log_columns() {
   return c;
 }
 
+void TrackingMetricsAccumulator::add(const TrackingErrors& e) {
+  s_ez_ += e.e_z * e.e_z;
+  s_erho_ += e.e_rho * e.e_rho;
+  s_eth_ += e.e_theta * e.e_theta;
+  s_xi_ += e.xi * e.xi;
+  m_.final_e_rho = e.e_rho;
+  m_.max_e_rho = std::max(m_.max_e_rho, e.e_rho);
+  ++m_.samples;
+}
+
+TrackingMetrics TrackingMetricsAccumulator::result() const {
+  TrackingMetrics m = m_;
+  if (m.samples > 0) {
+    const double n = static_cast<double>(m.samples);
+    m.e_z = std::sqrt(s_ez_ / n);
+    m.e_rho = std::sqrt(s_erho_ / n);
+    m.e_theta = std::sqrt(s_eth_ / n);
+    m.xi = std::sqrt(s_xi_ / n);
+  }
+  return m;
+}
+
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
                             const TrackingRunSettings& settings, CsvLog* log) {
   controller.reset();
   constexpr std::size_t kColumns = kBaseLogColumns + 9;
   std::array<double, kColumns> row{};
-  double s_ez = 0.0, s_erho = 0.0, s_eth = 0.0, s_xi = 0.0;
-  TrackingMetrics m;
+  TrackingMetricsAccumulator metrics;
   ReferenceSample ref;
   const double period = settings.sim.control_period;
 
@@ -32,13 +53,7 @@ TrackingResult run_tracking(const GliderModel& plant, Controller& controller, co
   auto sink = [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
     const TrackingErrors e = tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], ref.P[0], ref.P[1], ref.P[2],
                                              ref.P[3], settings.metric_errors);
-    s_ez += e.e_z * e.e_z;
-    s_erho += e.e_rho * e.e_rho;
-    s_eth += e.e_theta * e.e_theta;
-    s_xi += e.xi * e.xi;
-    m.final_e_rho = e.e_rho;
-    m.max_e_rho = std::max(m.max_e_rho, e.e_rho);
-    ++m.samples;
+    metrics.add(e);
     if (log) {
       fill_base_row(t, x, achieved, cmd, row.data());
       double* r = row.data() + kBaseLogColumns;
@@ -56,14 +71,7 @@ TrackingResult run_tracking(const GliderModel& plant, Controller& controller, co
   };
   TrackingResult out;
   out.run = run_simulation(plant, settings.sim, settings.x0, settings.u0, policy, sink);
-  if (m.samples > 0) {
-    const double n = static_cast<double>(m.samples);
-    m.e_z = std::sqrt(s_ez / n);
-    m.e_rho = std::sqrt(s_erho / n);
-    m.e_theta = std::sqrt(s_eth / n);
-    m.xi = std::sqrt(s_xi / n);
-  }
-  out.metrics = m;
+  out.metrics = metrics.result();
   if (log) log->flush();
   return out;
 }

@@ -30,6 +30,12 @@ class GliderModel {
   void derivative(const Vector12& x, const Input& u, Vector12& dxdt) const;
   Vector12 derivative(const State& s, const Input& u) const;
 
+  /// derivative() in a uniform water current c_I [m/s, inertial NED]. v_B is then the
+  /// velocity relative to the water (all hydrodynamic and added-mass terms use it) and
+  /// the position moves with R v_B + c_I. A slowly varying current is treated as uniform
+  /// and steady at each instant: the fluid-acceleration (Froude-Krylov) force is neglected.
+  void derivative(const Vector12& x, const Input& u, const Eigen::Vector3d& current_I, Vector12& dxdt) const;
+
   /// The body-frame accelerations [v_dot; w_dot] split as in Eq. (5). Exact:
   /// drift + B*[m0, rp1, delta, delta^2] equals the accelerations of derivative().
   InputAffineAccel input_affine(const Vector12& x) const;

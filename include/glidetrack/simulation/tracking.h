@@ -29,6 +29,17 @@ struct TrackingMetrics {
   long samples = 0;
 };
 
+/// Accumulates TrackingMetrics sample by sample. Allocates nothing.
+class TrackingMetricsAccumulator {
+ public:
+  void add(const TrackingErrors& e);
+  TrackingMetrics result() const;
+
+ private:
+  double s_ez_ = 0.0, s_erho_ = 0.0, s_eth_ = 0.0, s_xi_ = 0.0;
+  TrackingMetrics m_;
+};
+
 struct TrackingResult {
   SimulationResult run;
   TrackingMetrics metrics;

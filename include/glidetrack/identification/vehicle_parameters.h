@@ -1,0 +1,44 @@
+// Access to the VehicleParams fields that trajectory identification may estimate (Sec. 5.2):
+// the rigid-body and added-mass values of Table 1 (m1..m3, J1..J3, m_bar, m_w, r_w3) and
+// every hydrodynamic coefficient of Eq. (4), including the damping terms K_q1..3. Names are
+// the field names of VehicleParams / HydroCoefficients, which are also the keys of the
+// vehicle files (io/vehicle_file.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glidetrack/model/vehicle_params.h"
+
+namespace glidetrack {
+
+/// One identifiable field.
+struct VehicleParameterInfo {
+  const char* name;    ///< e.g. "K_q2"
+  const char* unit;    ///< e.g. "m s/rad"
+  bool must_be_positive;  ///< validate(VehicleParams) requires > 0 (masses, inertias); m_w must be >= 0
+};
+
+/// One parameter chosen for identification and its search range.
+struct ParameterChoice {
+  std::string name;  ///< field name
+  int index = -1;    ///< vehicle_parameter_index(name)
+  double min = 0.0;  ///< lower bound, < max (vehicle-file units)
+  double max = 0.0;
+};
+
+/// Every identifiable field, in vehicle-file order.
+const std::vector<VehicleParameterInfo>& identifiable_parameters();
+
+/// Index of `name` in identifiable_parameters(); throws std::invalid_argument listing the
+/// valid names if there is no such field.
+int vehicle_parameter_index(const std::string& name);
+
+/// The field with that index, for reading or writing. Allocates nothing.
+double& vehicle_parameter(VehicleParams& p, int index);
+double vehicle_parameter(const VehicleParams& p, int index);
+
+/// The names joined with ", ", for messages.
+std::string identifiable_parameter_list();
+
+}  // namespace glidetrack

@@ -1,0 +1,102 @@
+// The experimental pipeline of Sec. 5 in simulation: the plant (which may differ from the
+// controller's model), water current, sensors (IMU, pressure, camera with AprilTags in the
+// tank), the Kalman filter and velocity observer, and a controller running on the estimates
+// only at its control rate (10 Hz in the paper). An experiment study runs every trajectory
+// with every controller for a number of seeded trials (Table 3).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glidetrack/control/controller_config.h"
+#include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/sensor_suite.h"
+#include "glidetrack/io/config_reader.h"
+#include "glidetrack/simulation/tracking.h"
+
+namespace glidetrack {
+
+/// Water current in the inertial frame: constant, or a first-order Gauss-Markov process
+/// c_dot = -(c - mean)/tau + sqrt(2/tau) sigma w per axis.
+struct CurrentModel {
+  enum class Kind { kNone, kConstant, kGaussMarkov };
+  Kind kind = Kind::kNone;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();   ///< [m/s]
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  ///< stationary standard deviation [m/s], >= 0
+  double tau = 60.0;                                ///< correlation time [s], > 0
+};
+
+/// How the plant differs from the controller's model: each named VehicleParams field
+/// (identification/vehicle_parameters.h) is multiplied by a factor.
+struct PlantPerturbation {
+  std::vector<std::pair<std::string, double>> scale;
+};
+
+/// Applies a perturbation; throws std::invalid_argument on an unknown name.
+VehicleParams perturbed(const VehicleParams& nominal, const PlantPerturbation& p);
+
+struct ExperimentSettings {
+  SimulationSettings sim;         ///< duration, plant step, control period, limits
+  VehicleParams model;            ///< what the controller and observer believe
+  VehicleParams plant;            ///< what the water does
+  CurrentModel current;
+  SensorConfig sensors;
+  Tank tank;
+  EstimatorParams estimator;
+  ErrorSettings metric_errors;    ///< xi with c = pi/9 for every controller
+  Eigen::Vector3d initial_v_B = Eigen::Vector3d(0.05, 0.0, 0.0);  ///< start at P_d(0), level, heading along P_d_dot(0)
+};
+
+/// RMS errors of one trial, from the truth and from the estimate (as the paper's Table 3,
+/// whose "ground truth" was the onboard estimate).
+struct TrialMetrics {
+  TrackingMetrics truth;
+  TrackingMetrics estimated;
+  double position_rms_estimation_error = 0.0;  ///< |p_hat - p| RMS [m]
+  long dead_reckoning_samples = 0;
+  bool completed = false;
+  std::string message;
+};
+
+/// Columns of a trial log: the tracking columns (truth), then the estimate
+/// (x_hat..w3_hat), the measurements of the cycle (NaN where none arrived) and the
+/// estimator's health, and the water current.
+std::vector<std::string> experiment_log_columns();
+
+/// One trial. `log` may be null. Deterministic for a given seed.
+TrialMetrics run_trial(const ExperimentSettings& settings, Controller& controller, const Reference& reference,
+                       std::uint64_t seed, CsvLog* log);
+
+struct ExperimentStudy {
+  std::string file, name, description;
+  ExperimentSettings settings;
+  int trials = 10;
+  std::uint64_t seed = 1;
+  std::vector<std::pair<std::string, std::shared_ptr<const Reference>>> trajectories;
+  std::vector<ControllerSpec> controllers;
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> paper;  ///< Table 3
+};
+
+ExperimentStudy read_experiment_study(const ConfigNode& root);
+
+struct ExperimentRun {
+  std::string trajectory, controller;
+  std::vector<TrialMetrics> trials;
+};
+
+/// Runs every (trajectory, controller, trial) on `threads` threads; trial k of a pair uses the
+/// seed Rng::stream(study.seed, pair index * 1000 + k). Logs go to
+/// out_dir/<trajectory>/<controller>/trial_<k>/log.csv when out_dir is not empty. Results do
+/// not depend on the thread count.
+std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, const std::string& out_dir, int threads);
+
+/// rms.json: per trajectory and controller, mean and std over trials of e_z, e_rho, e_theta, xi
+/// (truth), the same from the estimate, and trial counts.
+std::string experiment_rms_json(const std::vector<ExperimentRun>& runs);
+/// table.md: mean +- std beside Table 3.
+std::string experiment_table_markdown(const ExperimentStudy& study, const std::vector<ExperimentRun>& runs);
+
+}  // namespace glidetrack

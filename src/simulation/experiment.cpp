@@ -1,0 +1,404 @@
+#include "glidetrack/simulation/experiment.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "glidetrack/identification/vehicle_parameters.h"
+#include "glidetrack/io/log_columns.h"
+#include "glidetrack/io/scenario_file.h"
+#include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/model/kinematics.h"
+#include "glidetrack/references/reference_reader.h"
+
+namespace glidetrack {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* const kMetricNames[] = {"e_z", "e_rho", "e_theta", "xi"};
+
+TrackingErrors errors_of(const Vector12& x, const ReferenceSample& r, const ErrorSettings& s) {
+  return tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], r.P[0], r.P[1], r.P[2], r.P[3], s);
+}
+
+// Keeps the newest IMU and depth samples and every camera fix that arrived since the last
+// estimator update (up to kMaxTagFixes).
+void merge(MeasurementBundle& into, const MeasurementBundle& b) {
+  if (b.imu.valid) into.imu = b.imu;
+  if (b.depth.valid) into.depth = b.depth;
+  if (b.camera.valid) {
+    into.camera.valid = true;
+    into.camera.t = b.camera.t;
+    for (int i = 0; i < b.camera.count && into.camera.count < kMaxTagFixes; ++i)
+      into.camera.fixes[static_cast<std::size_t>(into.camera.count++)] = b.camera.fixes[static_cast<std::size_t>(i)];
+  }
+}
+
+double metric(const TrackingMetrics& m, const std::string& name) {
+  if (name == "e_z") return m.e_z;
+  if (name == "e_rho") return m.e_rho;
+  if (name == "e_theta") return m.e_theta;
+  return m.xi;
+}
+
+struct MeanStd {
+  double mean = 0.0, std = 0.0;
+};
+
+MeanStd mean_std(const std::vector<double>& v) {
+  MeanStd r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    for (double x : v) r.std += (x - r.mean) * (x - r.mean);
+    r.std = std::sqrt(r.std / static_cast<double>(v.size() - 1));
+  }
+  return r;
+}
+
+std::string fmt(double v, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+VehicleParams perturbed(const VehicleParams& nominal, const PlantPerturbation& p) {
+  VehicleParams v = nominal;
+  for (const auto& [name, factor] : p.scale) vehicle_parameter(v, vehicle_parameter_index(name)) *= factor;
+  validate(v);
+  return v;
+}
+
+std::vector<std::string> experiment_log_columns() {
+  std::vector<std::string> c = tracking_log_columns();
+  for (const char* n : {"x_hat", "y_hat", "z_hat", "phi_hat", "theta_hat", "psi_hat", "v1_hat", "v2_hat", "v3_hat",
+                        "w1_hat", "w2_hat", "w3_hat", "imu_phi", "imu_theta", "imu_psi", "depth_meas", "tag_count",
+                        "tag_x", "tag_y", "tag_z", "tag_psi", "dead_reckoning", "time_since_tag", "current_x",
+                        "current_y", "current_z"})
+    c.emplace_back(n);
+  return c;
+}
+
+TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, const Reference& reference,
+                       std::uint64_t seed, CsvLog* log) {
+  validate(st.sim);
+  const GliderModel model(st.model);
+  const GliderModel plant(st.plant);
+  Estimator estimator(model, st.estimator);
+  SensorSuite sensors(st.sensors, st.tank, seed);
+  Rng current_rng = Rng::stream(seed, 1000);
+  controller.reset();
+
+  // Start at P_d(0), level, heading along the reference's horizontal velocity.
+  const ReferenceSample r0 = reference.sample(0.0);
+  State truth;
+  truth.x.head<3>() = r0.P.head<3>();
+  truth.x[kPsi] = std::hypot(r0.P_dot[0], r0.P_dot[1]) > 0.0 ? std::atan2(r0.P_dot[1], r0.P_dot[0]) : 0.0;
+  truth.x.segment<3>(6) = st.initial_v_B;
+  estimator.reset(truth, 0.0);
+
+  Eigen::Vector3d current = st.current.kind == CurrentModel::Kind::kNone ? Eigen::Vector3d::Zero() : st.current.mean;
+  if (st.current.kind == CurrentModel::Kind::kGaussMarkov)
+    for (int i = 0; i < 3; ++i) current[i] += st.current.sigma[i] * current_rng.normal();
+  const double gm_a = std::exp(-st.sim.dt / st.current.tau);
+  const double gm_b = std::sqrt(1.0 - gm_a * gm_a);
+
+  const int substeps = substeps_per_control(st.sim);
+  const double period = st.sim.control_period;
+  const long n_control = std::lround(st.sim.duration / period);
+  TrackingMetricsAccumulator acc_truth, acc_est;
+  double s_pos = 0.0;
+  TrialMetrics out;
+  Input achieved, command;
+  MeasurementBundle pending;
+  pending.clear();
+  const std::size_t n_cols = kBaseLogColumns + 9 + 26;
+  double row[kBaseLogColumns + 9 + 26];
+  if (log && log->columns() != n_cols) throw std::invalid_argument("run_trial: log has the wrong columns");
+
+  for (long k = 0; k <= n_control; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (const int bad = first_non_finite(truth.x); bad >= 0) {
+      out.message = std::string("non-finite state ") + kStateNames[bad] + " at t = " + std::to_string(t) + " s";
+      break;
+    }
+    merge(pending, sensors.sample(t, truth.x));
+    // The observer runs on the inputs the actuators report (position feedback, Sec. 5.1).
+    const Estimate& est = estimator.update(pending, achieved, k == 0 ? 0.0 : period);
+    const ReferenceSample ref = reference.sample(t);
+    command = controller.compute(est.x, ref, t, ControlContext{achieved, period});
+    if (!(std::isfinite(command.m0) && std::isfinite(command.rp1) && std::isfinite(command.delta))) {
+      out.message = "non-finite command at t = " + std::to_string(t) + " s";
+      break;
+    }
+    const TrackingErrors e = errors_of(truth.x, ref, st.metric_errors);
+    acc_truth.add(e);
+    acc_est.add(errors_of(est.x.x, ref, st.metric_errors));
+    s_pos += (est.x.x.head<3>() - truth.x.head<3>()).squaredNorm();
+    if (est.health.dead_reckoning) ++out.dead_reckoning_samples;
+    if (log) {
+      fill_base_row(t, truth.x, achieved, command, row);
+      double* r = row + kBaseLogColumns;
+      const double tail[] = {ref.P[0], ref.P[1], ref.P[2], ref.P[3], e.e_rho, e.e_z, e.e_theta, e.xi, e.e_psi};
+      for (double v : tail) *r++ = v;
+      for (int i = 0; i < 12; ++i) *r++ = est.x.x[i];
+      const bool imu = pending.imu.valid, depth = pending.depth.valid, tag = pending.camera.count > 0;
+      *r++ = imu ? pending.imu.euler[0] : kNaN;
+      *r++ = imu ? pending.imu.euler[1] : kNaN;
+      *r++ = imu ? pending.imu.euler[2] : kNaN;
+      *r++ = depth ? pending.depth.z : kNaN;
+      *r++ = static_cast<double>(pending.camera.count);
+      *r++ = tag ? pending.camera.fixes[0].p_I[0] : kNaN;
+      *r++ = tag ? pending.camera.fixes[0].p_I[1] : kNaN;
+      *r++ = tag ? pending.camera.fixes[0].p_I[2] : kNaN;
+      *r++ = tag ? pending.camera.fixes[0].psi : kNaN;
+      *r++ = est.health.dead_reckoning ? 1.0 : 0.0;
+      *r++ = est.health.time_since_tag;
+      for (int i = 0; i < 3; ++i) *r++ = current[i];
+      log->write_row(row, n_cols);
+    }
+    pending.clear();
+    if (k == n_control) {
+      out.completed = true;
+      break;
+    }
+    for (int i = 0; i < substeps; ++i) {
+      achieved = actuator_step(st.sim.limits, achieved, command, st.sim.dt);
+      if (st.current.kind == CurrentModel::Kind::kGaussMarkov)
+        for (int a = 0; a < 3; ++a)
+          current[a] = st.current.mean[a] + gm_a * (current[a] - st.current.mean[a]) +
+                       gm_b * st.current.sigma[a] * current_rng.normal();
+      const Input held = achieved;
+      const Eigen::Vector3d c = current;
+      rk4_step([&](const Vector12& xs, Vector12& dxs, double) { plant.derivative(xs, held, c, dxs); }, truth.x,
+               t + i * st.sim.dt, st.sim.dt);
+      if (i + 1 < substeps) merge(pending, sensors.sample(t + (i + 1) * st.sim.dt, truth.x));
+    }
+  }
+  out.truth = acc_truth.result();
+  out.estimated = acc_est.result();
+  if (out.truth.samples > 0) out.position_rms_estimation_error = std::sqrt(s_pos / static_cast<double>(out.truth.samples));
+  if (log) log->flush();
+  return out;
+}
+
+ExperimentStudy read_experiment_study(const ConfigNode& root) {
+  root.allow_keys({"kind", "name", "description", "vehicle", "plant", "controller_presets", "controllers", "duration",
+                   "integration", "control_period", "control_rate", "actuator_limits", "initial_v_body", "tank",
+                   "sensors", "estimator", "current", "trials", "seed", "metrics", "trajectories", "paper"});
+  ExperimentStudy s;
+  s.file = root.file();
+  root.get_choice("kind", {"experiment"});
+  s.name = root.get_string("name");
+  s.description = root.get_string_or("description", "");
+  ExperimentSettings& e = s.settings;
+  e.model = load_vehicle_file(root.resolve_path(root.get_string("vehicle")));
+  e.plant = e.model;
+  if (root.has("plant")) {
+    const ConfigNode p = root.at("plant");
+    p.allow_keys({"scale"});
+    PlantPerturbation pert;
+    const ConfigNode sc = p.at("scale");
+    for (const std::string& name : sc.keys()) {
+      try {
+        vehicle_parameter_index(name);
+      } catch (const std::invalid_argument& ex) {
+        sc.at(name).fail(std::string("expected a vehicle parameter name: ") + ex.what());
+      }
+      pert.scale.emplace_back(name, sc.get_positive(name));
+    }
+    p.finish();
+    try {
+      e.plant = perturbed(e.model, pert);
+    } catch (const std::invalid_argument& ex) {
+      p.fail(std::string("expected a physical plant: ") + ex.what());
+    }
+  }
+  e.sim = read_simulation_settings(root);
+  if (root.has("initial_v_body")) e.initial_v_B = root.get_vector3("initial_v_body");
+  e.tank = load_tank(root.resolve_path(root.get_string("tank")));
+  e.sensors = load_sensor_config(root.resolve_path(root.get_string("sensors")));
+  e.estimator = load_estimator_params(root.resolve_path(root.get_string("estimator")));
+
+  const ConfigNode cur = root.at("current");
+  cur.allow_keys({"type", "mean", "sigma", "tau"});
+  const std::string type = cur.get_choice("type", {"none", "constant", "gauss_markov"});
+  if (type == "constant") {
+    e.current.kind = CurrentModel::Kind::kConstant;
+    e.current.mean = cur.get_vector3("mean");
+  } else if (type == "gauss_markov") {
+    e.current.kind = CurrentModel::Kind::kGaussMarkov;
+    e.current.mean = cur.get_vector3("mean");
+    e.current.sigma = cur.get_vector3("sigma");
+    for (int i = 0; i < 3; ++i)
+      if (!(e.current.sigma[i] >= 0.0)) cur.at("sigma").fail("expected standard deviations >= 0");
+    e.current.tau = cur.get_positive("tau");
+  }
+  cur.finish();
+
+  s.trials = static_cast<int>(root.get_int("trials"));
+  if (s.trials < 1) root.at("trials").fail("expected at least 1 trial");
+  const long seed = root.get_int("seed");
+  if (seed < 0) root.at("seed").fail("expected a seed >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+
+  const ConfigNode metrics = root.at("metrics");
+  metrics.allow_keys({"xi_c"});
+  e.metric_errors.c = metrics.get_double("xi_c", 0.0, 1.5707963267948966 - 1e-9);
+  metrics.finish();
+
+  std::vector<std::string> names;
+  for (const ConfigNode& n : root.at("controllers").elements()) names.push_back(n.as_string());
+  s.controllers = read_controller_presets(ConfigNode::load_file(root.resolve_path(root.get_string("controller_presets"))),
+                                          names, e.sim.limits);
+  const ConfigNode trajs = root.at("trajectories");
+  for (const std::string& key : trajs.keys()) s.trajectories.emplace_back(key, read_reference(trajs.at(key)));
+  if (root.has("paper")) {
+    const ConfigNode paper = root.at("paper");
+    for (const std::string& traj : paper.keys())
+      for (const std::string& ctl : paper.at(traj).keys()) {
+        const ConfigNode row = paper.at(traj).at(ctl);
+        row.allow_keys({"e_z", "e_rho", "e_theta", "xi"});
+        for (const char* m : kMetricNames) s.paper[traj][ctl][m] = row.get_non_negative(m);
+        row.finish();
+      }
+  }
+  root.finish();
+  return s;
+}
+
+std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, const std::string& out_dir, int threads) {
+  std::vector<ExperimentRun> runs;
+  for (const auto& t : study.trajectories)
+    for (const auto& c : study.controllers)
+      runs.push_back({t.first, c.name, std::vector<TrialMetrics>(static_cast<std::size_t>(study.trials))});
+  const std::size_t per_run = static_cast<std::size_t>(study.trials);
+  const std::size_t jobs = runs.size() * per_run;
+  const GliderModel model(study.settings.model);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t j = next++; j < jobs; j = next++) {
+      const std::size_t ri = j / per_run, trial = j % per_run;
+      const std::size_t ti = ri / study.controllers.size(), ci = ri % study.controllers.size();
+      ExperimentRun& run = runs[ri];
+      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
+      std::unique_ptr<CsvLog> log;
+      if (!out_dir.empty()) {
+        const auto dir = std::filesystem::path(out_dir) / run.trajectory / run.controller / ("trial_" + std::to_string(trial));
+        std::filesystem::create_directories(dir);
+        log = std::make_unique<CsvLog>((dir / "log.csv").string(), experiment_log_columns());
+      }
+      const std::uint64_t seed = Rng::stream(study.seed, ri * 1000 + trial).next_u64();
+      run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return runs;
+}
+
+std::string experiment_rms_json(const std::vector<ExperimentRun>& runs) {
+  std::ostringstream o;
+  o << "{\n";
+  std::string current;
+  bool first_traj = true, first_ctl = true;
+  for (const ExperimentRun& r : runs) {
+    if (r.trajectory != current) {
+      if (!first_traj) o << "\n  },\n";
+      o << "  \"" << r.trajectory << "\": {\n";
+      current = r.trajectory;
+      first_traj = false;
+      first_ctl = true;
+    }
+    if (!first_ctl) o << ",\n";
+    first_ctl = false;
+    o << "    \"" << r.controller << "\": {";
+    int completed = 0;
+    for (const TrialMetrics& t : r.trials) completed += t.completed ? 1 : 0;
+    for (const char* source : {"truth", "estimated"}) {
+      for (const char* m : kMetricNames) {
+        std::vector<double> v;
+        for (const TrialMetrics& t : r.trials) v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
+        const MeanStd ms = mean_std(v);
+        char buf[160];
+        const std::string key = std::string(source) == "truth" ? m : std::string(m) + "_estimated";
+        std::snprintf(buf, sizeof buf, "\"%s\": {\"mean\": %.6g, \"std\": %.6g}, ", key.c_str(), ms.mean, ms.std);
+        o << buf;
+      }
+    }
+    std::vector<double> pos;
+    for (const TrialMetrics& t : r.trials) pos.push_back(t.position_rms_estimation_error);
+    const MeanStd pe = mean_std(pos);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "\"position_estimation_rms\": {\"mean\": %.6g, \"std\": %.6g}, \"trials\": %zu, \"completed\": %d}",
+                  pe.mean, pe.std, r.trials.size(), completed);
+    o << buf;
+  }
+  if (!first_traj) o << "\n  }\n";
+  o << "}\n";
+  return o.str();
+}
+
+std::string experiment_table_markdown(const ExperimentStudy& study, const std::vector<ExperimentRun>& runs) {
+  std::ostringstream o;
+  o << "# " << study.name << ": RMS tracking errors over " << study.trials << " trials\n\n";
+  if (!study.description.empty()) o << study.description << "\n\n";
+  o << "Mean ± standard deviation over trials of the RMS errors against the true state; angles in rad, lengths in m.\n"
+    << "xi is computed with c = " << fmt(study.settings.metric_errors.c) << " rad for every controller. "
+    << "The paper's Table 3 value follows in parentheses. Generated by `glidetrack study " << study.file << "`.\n";
+  for (const auto& traj : study.trajectories) {
+    o << "\n## " << traj.first << "\n\n| error |";
+    std::vector<const ExperimentRun*> row;
+    for (const ExperimentRun& r : runs)
+      if (r.trajectory == traj.first) row.push_back(&r);
+    for (const ExperimentRun* r : row) o << " " << r->controller << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < row.size(); ++i) o << "---|";
+    o << "\n";
+    for (const char* source : {"truth", "estimated"}) {
+      for (const char* m : kMetricNames) {
+        o << "| " << m << (std::string(source) == "truth" ? "" : " (from estimate)") << " |";
+        for (const ExperimentRun* r : row) {
+          std::vector<double> v;
+          for (const TrialMetrics& t : r->trials) v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
+          const MeanStd ms = mean_std(v);
+          o << " " << fmt(ms.mean) << " ± " << fmt(ms.std);
+          const auto pt = study.paper.find(traj.first);
+          if (std::string(source) == "truth" && pt != study.paper.end() && pt->second.count(r->controller))
+            o << " (" << fmt(pt->second.at(r->controller).at(m)) << ")";
+          o << " |";
+        }
+        o << "\n";
+      }
+    }
+    o << "| position estimate error |";
+    for (const ExperimentRun* r : row) {
+      std::vector<double> v;
+      for (const TrialMetrics& t : r->trials) v.push_back(t.position_rms_estimation_error);
+      const MeanStd ms = mean_std(v);
+      o << " " << fmt(ms.mean, 3) << " ± " << fmt(ms.std, 3) << " |";
+    }
+    o << "\n| trials completed |";
+    for (const ExperimentRun* r : row) {
+      int c = 0;
+      for (const TrialMetrics& t : r->trials) c += t.completed ? 1 : 0;
+      o << " " << c << "/" << r->trials.size() << " |";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace glidetrack

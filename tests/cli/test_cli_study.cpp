@@ -1,0 +1,71 @@
+// `glidetrack study`: bad experiment inputs (tag layout, sensor noise, unknown keys) exit 2
+// with the file, key path and line; a short simulation study writes its files.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "cli_run.h"
+
+using namespace glidetrack::testing_cli;
+
+namespace {
+
+std::string src(const std::string& rel) { return std::string(GLIDETRACK_SOURCE_DIR) + "/" + rel; }
+
+// An experiment study in `dir` whose tank and sensor files are local copies, edited by `edit`.
+std::string experiment_with(const TempDir& dir, const std::string& tank_text, const std::string& sensor_text) {
+  std::string study = read_text(src("config/studies/paper_experiment.yaml"));
+  auto replace = [&](const std::string& a, const std::string& b) { study = std::regex_replace(study, std::regex(a), b); };
+  replace("\\.\\./vehicles/", src("config/vehicles/"));
+  replace("\\.\\./controllers/", src("config/controllers/"));
+  replace("\\.\\./sensors/estimator\\.yaml", src("config/sensors/estimator.yaml"));
+  replace("\\.\\./tanks/paper_tank\\.yaml", "tank.yaml");
+  replace("\\.\\./sensors/default\\.yaml", "sensors.yaml");
+  write_text(dir.file("tank.yaml"), tank_text);
+  write_text(dir.file("sensors.yaml"), sensor_text);
+  write_text(dir.file("study.yaml"), study);
+  return dir.file("study.yaml");
+}
+
+}  // namespace
+
+TEST(CliStudy, DuplicateTagIdIsABadInput) {
+  TempDir dir;
+  const std::string tank = std::regex_replace(read_text(src("config/tanks/paper_tank.yaml")),
+                                              std::regex("\\{id: 1,"), "{id: 0,");
+  const std::string study = experiment_with(dir, tank, read_text(src("config/sensors/default.yaml")));
+  const CliResult r = run_cli({"study", study, "--out", dir.file("out"), "--no-plots"}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("tank.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tags[1].id"), std::string::npos) << r.err;
+}
+
+TEST(CliStudy, NegativeSensorNoiseIsABadInput) {
+  TempDir dir;
+  const std::string sensors = std::regex_replace(read_text(src("config/sensors/default.yaml")),
+                                                 std::regex("position_sigma0: 0\\.01"), "position_sigma0: -0.01");
+  const std::string study = experiment_with(dir, read_text(src("config/tanks/paper_tank.yaml")), sensors);
+  const CliResult r = run_cli({"study", study, "--out", dir.file("out"), "--no-plots"}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sensors.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("camera.noise.position_sigma0"), std::string::npos) << r.err;
+}
+
+TEST(CliStudy, ShortSimulationStudyWritesTableRmsAndLogs) {
+  TempDir dir;
+  std::string study = read_text(src("config/studies/paper_simulation.yaml"));
+  study = std::regex_replace(study, std::regex("\\.\\./"), src("config/"));
+  study = std::regex_replace(study, std::regex("duration: 600\\.0"), "duration: 30.0");
+  write_text(dir.file("study.yaml"), study);
+  const CliResult r = run_cli({"study", dir.file("study.yaml"), "--out", dir.file("out"), "--no-plots"}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string rms = read_text(dir.file("out/rms.json"));
+  EXPECT_NE(rms.find("\"linear\""), std::string::npos);
+  EXPECT_NE(rms.find("\"proposed\": {\"e_z\""), std::string::npos);
+  EXPECT_NE(read_text(dir.file("out/table.md")).find("(3.4910)"), std::string::npos);
+  const std::string log = read_text(dir.file("out/sawtooth/pid/log.csv"));
+  EXPECT_EQ(log.substr(0, log.find('\n')),
+            "t,x,y,z,phi,theta,psi,v1,v2,v3,w1,w2,w3,m0,rp1,delta,m0_cmd,rp1_cmd,delta_cmd,x_d,y_d,z_d,theta_d,e_rho,e_z,"
+            "e_theta,xi,e_psi");
+  EXPECT_NE(read_text(dir.file("out/run.json")).find("\"kind\""), std::string::npos);
+}

@@ -1,0 +1,124 @@
+// The experiment study of Sec. 5 in simulation (config/studies/paper_experiment.yaml):
+// ordering of the controllers, finiteness, determinism across thread counts and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "glidetrack/simulation/experiment.h"
+
+using namespace glidetrack;
+
+namespace {
+
+std::string study_path() { return std::string(GLIDETRACK_SOURCE_DIR) + "/config/studies/paper_experiment.yaml"; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+double mean_e_rho(const ExperimentRun& r) {
+  double s = 0.0;
+  for (const TrialMetrics& t : r.trials) s += t.truth.e_rho;
+  return s / static_cast<double>(r.trials.size());
+}
+
+}  // namespace
+
+TEST(ExperimentStudy, ProposedHasTheLowestMeanPlanarErrorAndNothingDiverges) {
+  // Given the full study: Eq. (21) and (22), 10 trials of 420 s per controller
+  const ExperimentStudy study = read_experiment_study(ConfigNode::load_file(study_path()));
+  const std::vector<ExperimentRun> runs = run_experiment_study(study, "", 2);
+  ASSERT_EQ(runs.size(), 6u);
+  for (const char* traj : {"eq21", "eq22"}) {
+    double proposed = 0, baseline = 0, pid = 0;
+    for (const ExperimentRun& r : runs) {
+      if (r.trajectory != traj) continue;
+      for (const TrialMetrics& t : r.trials) {
+        EXPECT_TRUE(t.completed) << traj << "/" << r.controller << ": " << t.message;
+        EXPECT_TRUE(std::isfinite(t.truth.e_rho) && std::isfinite(t.truth.e_theta)) << traj << "/" << r.controller;
+        EXPECT_EQ(t.truth.samples, 4201);
+      }
+      if (r.controller == "proposed") proposed = mean_e_rho(r);
+      if (r.controller == "baseline") baseline = mean_e_rho(r);
+      if (r.controller == "pid") pid = mean_e_rho(r);
+    }
+    // Then the proposed controller's mean RMS e_rho is below both others'
+    EXPECT_LT(proposed, baseline) << traj;
+    EXPECT_LT(proposed, pid) << traj;
+  }
+}
+
+TEST(ExperimentStudy, LogsAreByteIdenticalWhateverTheThreadCount) {
+  ExperimentStudy study = read_experiment_study(ConfigNode::load_file(study_path()));
+  study.settings.sim.duration = 40.0;
+  study.trials = 2;
+  const auto base = std::filesystem::temp_directory_path() / "glidetrack_experiment_determinism";
+  std::filesystem::remove_all(base);
+  run_experiment_study(study, (base / "t1").string(), 1);
+  run_experiment_study(study, (base / "t2").string(), 2);
+  int compared = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(base / "t1")) {
+    if (entry.path().filename() != "log.csv") continue;
+    const auto rel = std::filesystem::relative(entry.path(), base / "t1");
+    const std::string a = slurp(entry.path().string()), b = slurp((base / "t2" / rel).string());
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b) << rel;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 12);
+  std::filesystem::remove_all(base);
+}
+
+TEST(ExperimentStudy, TrialsDifferBySeedOnly) {
+  ExperimentStudy study = read_experiment_study(ConfigNode::load_file(study_path()));
+  study.settings.sim.duration = 30.0;
+  const GliderModel model(study.settings.model);
+  auto c1 = make_controller(study.controllers[0], model);
+  const TrialMetrics a = run_trial(study.settings, *c1, *study.trajectories[0].second, 7, nullptr);
+  const TrialMetrics b = run_trial(study.settings, *c1, *study.trajectories[0].second, 7, nullptr);
+  const TrialMetrics c = run_trial(study.settings, *c1, *study.trajectories[0].second, 8, nullptr);
+  EXPECT_EQ(a.truth.e_rho, b.truth.e_rho);
+  EXPECT_NE(a.truth.e_rho, c.truth.e_rho);
+}
+
+TEST(ExperimentStudy, PlantPerturbationScalesNamedParameters) {
+  const VehicleParams nominal = miniglider_params();
+  const VehicleParams p = perturbed(nominal, PlantPerturbation{{{"C_D0", 1.1}, {"m_w", 0.5}}});
+  EXPECT_DOUBLE_EQ(p.hydro.C_D0, 1.1 * nominal.hydro.C_D0);
+  EXPECT_DOUBLE_EQ(p.m_w, 0.5 * nominal.m_w);
+  EXPECT_THROW(perturbed(nominal, PlantPerturbation{{{"no_such_field", 1.0}}}), std::invalid_argument);
+}
+
+TEST(ExperimentStudy, BadStudyFilesNameKeyAndLine) {
+  std::ifstream in(study_path());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  auto expect_error = [&](const std::string& from, const std::string& to, const std::string& key) {
+    std::string bad = text;
+    const auto pos = bad.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    bad.replace(pos, from.size(), to);
+    const auto path = std::filesystem::temp_directory_path() / "glidetrack_bad_experiment.yaml";
+    std::ofstream(path) << bad;
+    // Relative paths resolve against the original folder: copy the file next to it instead.
+    const auto local = std::filesystem::path(GLIDETRACK_SOURCE_DIR) / "config/studies/.bad_experiment_test.yaml";
+    std::filesystem::copy_file(path, local, std::filesystem::copy_options::overwrite_existing);
+    try {
+      read_experiment_study(ConfigNode::load_file(local.string()));
+      ADD_FAILURE() << "no error for " << to;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+    }
+    std::filesystem::remove(local);
+  };
+  expect_error("C_D0: 1.1", "C_DD0: 1.1", "plant.scale.C_DD0");
+  expect_error("sigma: [0.003, 0.003, 0.0]", "sigma: [0.003, -0.003, 0.0]", "current.sigma");
+  expect_error("trials: 10", "trials: 0", "trials");
+}
