@@ -1,0 +1,144 @@
+// glidetrack identify RUN.yaml --out DIR [--threads N] [--no-plots] [--quiet]
+// Trajectory identification of Sec. 5.2 (docs/identification.md): particle swarm optimisation of
+// the chosen vehicle parameters against logged (or synthetic) open-loop manoeuvres. Writes
+// DIR/vehicle.yaml (loadable by `simulate`), report.md, parameters.csv, convergence.csv,
+// logs.csv, overlay_<log>.csv, run.json, the synthetic logs under DIR/logs/, and, unless
+// --no-plots, convergence.png and overlay_<log>.png (scripts/plot_identification.py).
+// A progress line on stderr shows the iteration, the best cost and the time left.
+// Exit codes: 0 ok; 1 the run failed (plotting included); 2 bad input (run file, log or range).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "command_registry.h"
+#include "glidetrack/identification/identification.h"
+#include "glidetrack/identification/identification_config.h"
+#include "glidetrack/identification/identification_report.h"
+#include "glidetrack/identification/synthetic_log.h"
+#include "glidetrack/io/run_info.h"
+#include "glidetrack/io/sha256.h"
+
+namespace glidetrack::app {
+
+const std::vector<std::string>& command_line();  // main.cpp
+
+namespace {
+
+struct IdentifyOptions {
+  std::string file;
+  std::string out;
+  int threads = -1;  // -1: as the run file says
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+std::string python_interpreter() {
+  if (const char* env = std::getenv("GLIDETRACK_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+std::string scripts_dir() {
+  if (const char* env = std::getenv("GLIDETRACK_SCRIPTS")) return env;
+  return std::string(GLIDETRACK_SOURCE_DIR) + "/scripts";
+}
+
+int run_identify(const IdentifyOptions& opt) {
+  namespace fs = std::filesystem;
+  const auto start = std::chrono::steady_clock::now();
+  const IdentificationConfig config = load_identification_config(opt.file);
+  fs::create_directories(opt.out);
+
+  IdentificationProblem problem;
+  problem.start = config.start;
+  problem.parameters = config.parameters;
+  problem.weights = config.weights;
+  problem.replay = config.replay;
+  problem.pso = config.pso;
+  if (opt.threads >= 0) problem.pso.threads = opt.threads;
+  problem.refinement = config.refinement;
+  problem.identifiability = config.identifiability;
+  const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
+  try {
+    for (const LogSource& src : config.logs) {
+      std::string path = src.file;
+      if (src.scenario) {
+        fs::create_directories(fs::path(opt.out) / "logs");
+        path = (fs::path(opt.out) / "logs" / (src.name + ".csv")).string();
+        write_csv_table(synthetic_log(*src.scenario, src.synthetic), path);
+      }
+      problem.logs.push_back({src.name, src.holdout, read_flight_log(path, req)});
+    }
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    const int budget = problem.pso.max_iterations;
+    const IdentificationResult result = identify(problem, [&](const PsoIteration& h) {
+      if (opt.quiet) return;
+      std::fprintf(stderr, "%siteration %d/%d  best cost %.6g  median %.4g  time left %.0f s%s",
+                   tty ? "\r" : "", h.iteration, budget, h.best_cost, h.median_cost, h.remaining_s,
+                   tty ? "   " : "\n");
+      std::fflush(stderr);
+    });
+    if (!opt.quiet && tty) std::fprintf(stderr, "\n");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_identification_outputs(opt.out, opt.file, problem, result, config.truth ? &*config.truth : nullptr, wall);
+
+    int plot_status = 0;
+    if (!opt.no_plots) {
+      const std::string cmd =
+          python_interpreter() + " \"" + scripts_dir() + "/plot_identification.py\" \"" + opt.out + "\"";
+      plot_status = std::system(cmd.c_str());
+      if (plot_status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
+    }
+
+    RunInfo info;
+    info.command = "identify";
+    info.arguments = command_line();
+    info.scenario = opt.file;
+    info.scenario_sha256 = sha256_file_hex(opt.file);
+    info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    info.integrator = "rk4";
+    info.stop_reason = "completed";
+    info.extra_strings.emplace_back("start_vehicle", config.vehicle_file);
+    info.extra_strings.emplace_back("pso_stop_reason", result.pso.stop_reason);
+    info.extra_strings.emplace_back("plots", opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed"));
+    info.extra_numbers.emplace_back("cost_start", result.cost_start);
+    info.extra_numbers.emplace_back("cost_swarm", result.cost_swarm);
+    info.extra_numbers.emplace_back("cost_identified", result.cost_identified);
+    info.extra_numbers.emplace_back("evaluations", static_cast<double>(result.pso.evaluations));
+    info.extra_numbers.emplace_back("iterations", result.pso.history.back().iteration);
+    info.extra_numbers.emplace_back("particles", problem.pso.particles);
+    info.extra_numbers.emplace_back("swarm_wall_time_s", result.pso.history.back().elapsed_s);
+    write_run_info(info, (fs::path(opt.out) / "run.json").string());
+
+    std::cout << "identified " << result.parameters.size() << " parameters: cost " << result.cost_start << " -> "
+              << result.cost_identified << " (" << result.pso.evaluations << " evaluations, "
+              << result.pso.history.back().elapsed_s << " s); wrote " << opt.out << "/vehicle.yaml and report.md\n";
+    return plot_status == 0 ? kExitOk : kExitFailure;
+  } catch (const DataError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<IdentifyOptions>();
+  CLI::App* sub = app.add_subcommand("identify", "Identify vehicle parameters from logged manoeuvres (Sec. 5.2)");
+  sub->add_option("run", opt->file, "Identification run file (config/identification/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", opt->out, "Output directory")->required();
+  sub->add_option("--threads", opt->threads, "Worker threads (default: the run file's pso.threads)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-plots", opt->no_plots, "Skip the figures");
+  sub->add_flag("--quiet", opt->quiet, "No progress line");
+  return [opt]() { return run_identify(*opt); };
+}
+
+static RegisterCommand reg("identify", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

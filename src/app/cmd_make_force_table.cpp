@@ -1,0 +1,61 @@
+// glidetrack make-force-table VEHICLE.yaml --out TABLE.csv [--speeds 0.2,0.4] [--alpha-max A]
+//     [--beta-max B] [--delta-max D] [--points N] [--mixed] [--force-noise SIGMA_N]
+//     [--moment-noise SIGMA_NM] [--seed S]
+// Writes a table of static hydrodynamic loads of Eq. (4) (zero body rates) for the vehicle's
+// coefficients, in the format `fit-coefficients` reads: the paper's one-variable-at-a-time
+// sweeps of alpha, beta and delta (default) or, with --mixed, every combination. Optional
+// Gaussian noise on forces [N] and moments [N m], seeded. Defaults: identification/force_table.h.
+#include <iostream>
+
+#include "command_registry.h"
+#include "glidetrack/identification/force_table.h"
+#include "glidetrack/io/vehicle_file.h"
+
+namespace glidetrack::app {
+namespace {
+
+struct MakeTableOptions {
+  std::string vehicle;
+  std::string out;
+  ForceSweepSpec spec;
+  bool mixed = false;
+};
+
+int run_make_table(MakeTableOptions opt) {
+  const VehicleParams vehicle = load_vehicle_file(opt.vehicle);
+  if (opt.mixed) opt.spec.kind = SweepKind::kGrid;
+  try {
+    validate(opt.spec);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::vector<ForceSample> rows = generate_force_table(vehicle, opt.spec);
+  write_force_table(rows, opt.out);
+  std::cout << "wrote " << rows.size() << " rows to " << opt.out << "\n";
+  return kExitOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<MakeTableOptions>();
+  CLI::App* sub = app.add_subcommand("make-force-table", "Write a synthetic static force table from a vehicle file");
+  sub->add_option("vehicle", opt->vehicle, "Vehicle file (config/vehicles/*.yaml)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", opt->out, "Output CSV file")->required();
+  sub->add_option("--speeds", opt->spec.speeds, "Flow speeds [m/s]")->delimiter(',')->check(CLI::PositiveNumber);
+  sub->add_option("--alpha-max", opt->spec.alpha_max, "Sweep alpha over [-A, A] [rad]")->check(CLI::PositiveNumber);
+  sub->add_option("--beta-max", opt->spec.beta_max, "Sweep beta over [-B, B] [rad]")->check(CLI::PositiveNumber);
+  sub->add_option("--delta-max", opt->spec.delta_max, "Sweep delta over [-D, D] [rad]")->check(CLI::PositiveNumber);
+  sub->add_option("--points", opt->spec.points, "Points per swept angle (>= 3)")->check(CLI::Range(3, 1000));
+  sub->add_flag("--mixed", opt->mixed, "Every (alpha, beta, delta) combination instead of one-at-a-time sweeps");
+  sub->add_option("--force-noise", opt->spec.force_noise, "Noise standard deviation on D, Fs, L [N]")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--moment-noise", opt->spec.moment_noise, "Noise standard deviation on M1, M2, M3 [N m]")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", opt->spec.seed, "Noise seed");
+  return [opt]() { return run_make_table(*opt); };
+}
+
+static RegisterCommand reg("make-force-table", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

@@ -1,0 +1,216 @@
+#include "glidetrack/identification/identification_config.h"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "glidetrack/identification/vehicle_parameters.h"
+#include "glidetrack/io/vehicle_file.h"
+
+namespace glidetrack {
+
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+long read_int(const ConfigNode& node, const std::string& key, long fallback, long lo) {
+  if (!node.has(key)) return fallback;
+  const long v = node.get_int(key);
+  if (v < lo) node.at(key).fail("expected an integer >= " + std::to_string(lo) + ", got " + std::to_string(v));
+  return v;
+}
+
+double read_non_negative(const ConfigNode& node, const std::string& key, double fallback) {
+  return node.has(key) ? node.get_non_negative(key) : fallback;
+}
+
+double read_positive(const ConfigNode& node, const std::string& key, double fallback) {
+  return node.has(key) ? node.get_positive(key) : fallback;
+}
+
+void require_map(const ConfigNode& node, const std::string& what) {
+  if (!node.is_map()) node.fail("expected " + what + ", got " + node.describe());
+}
+
+std::vector<ParameterChoice> read_parameters(const ConfigNode& node, const VehicleParams& start,
+                                             const std::string& vehicle_file) {
+  require_map(node, "a map of parameter name -> {min, max}");
+  std::vector<ParameterChoice> out;
+  for (const std::string& name : node.keys()) {
+    const ConfigNode p = node.at(name);
+    ParameterChoice c;
+    c.name = name;
+    try {
+      c.index = vehicle_parameter_index(name);
+    } catch (const std::invalid_argument& e) {
+      p.fail(std::string("expected an identifiable parameter name: ") + e.what());
+    }
+    require_map(p, "a range {min, max}");
+    p.allow_keys({"min", "max"});
+    c.min = p.get_double("min");
+    c.max = p.get_double("max");
+    p.finish();
+    if (!(c.min < c.max))
+      p.fail("expected a range whose min is below its max, got min = " + num(c.min) + ", max = " + num(c.max));
+    const VehicleParameterInfo& info = identifiable_parameters()[static_cast<std::size_t>(c.index)];
+    if (info.must_be_positive && !(c.min > 0.0))
+      p.at("min").fail(std::string("expected min > 0: ") + name + " must stay positive, got " + num(c.min));
+    if (name == "m_w" && c.min < 0.0) p.at("min").fail("expected min >= 0: m_w cannot be negative, got " + num(c.min));
+    const double v = vehicle_parameter(start, c.index);
+    if (!(v >= c.min && v <= c.max))
+      p.fail("expected a range that contains the start value " + num(v) + " of " + vehicle_file + ", got [" +
+             num(c.min) + ", " + num(c.max) + "]");
+    out.push_back(c);
+  }
+  if (out.empty()) node.fail("expected at least one parameter to identify, got none");
+  return out;
+}
+
+SensorNoise read_noise(const ConfigNode& node) {
+  require_map(node, "a map {position, orientation, angular_rate}");
+  node.allow_keys({"position", "orientation", "angular_rate"});
+  SensorNoise n;
+  n.position = read_non_negative(node, "position", n.position);
+  n.orientation = read_non_negative(node, "orientation", n.orientation);
+  n.angular_rate = read_non_negative(node, "angular_rate", n.angular_rate);
+  node.finish();
+  return n;
+}
+
+LogSource read_log(const ConfigNode& node) {
+  require_map(node, "a map {name, file | synthetic, holdout}");
+  node.allow_keys({"name", "file", "synthetic", "holdout"});
+  LogSource s;
+  s.name = node.get_string("name");
+  if (s.name.empty() || s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") !=
+                            std::string::npos)
+    node.at("name").fail("expected a name of letters, digits, '_' and '-' (it names output files), got '" + s.name + "'");
+  s.holdout = node.get_bool_or("holdout", false);
+  const bool file = node.has("file"), synthetic = node.has("synthetic");
+  if (file == synthetic) node.fail("expected exactly one of 'file' and 'synthetic'");
+  if (file) {
+    s.file = node.resolve_path(node.get_string("file"));
+  } else {
+    const ConfigNode syn = node.at("synthetic");
+    require_map(syn, "a map {scenario, seed, noise, body_velocity}");
+    syn.allow_keys({"scenario", "seed", "noise", "body_velocity"});
+    s.scenario = load_scenario_file(syn.resolve_path(syn.get_string("scenario")));
+    s.synthetic.seed = static_cast<std::uint64_t>(read_int(syn, "seed", 1, 0));
+    if (syn.has("noise")) s.synthetic.noise = read_noise(syn.at("noise"));
+    s.synthetic.body_velocity = syn.get_bool_or("body_velocity", false);
+    syn.finish();
+  }
+  node.finish();
+  return s;
+}
+
+}  // namespace
+
+IdentificationConfig load_identification_config(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  require_map(root, "a map");
+  root.allow_keys(
+      {"vehicle", "truth_vehicle", "parameters", "logs", "cost", "replay", "pso", "refinement", "identifiability"});
+  IdentificationConfig c;
+  c.file = path;
+  c.vehicle_file = root.resolve_path(root.get_string("vehicle"));
+  c.start = load_vehicle_file(c.vehicle_file);
+  if (root.has("truth_vehicle")) {
+    c.truth_vehicle_file = root.resolve_path(root.get_string("truth_vehicle"));
+    c.truth = load_vehicle_file(c.truth_vehicle_file);
+  }
+  c.parameters = read_parameters(root.at("parameters"), c.start, c.vehicle_file);
+
+  const ConfigNode logs = root.at("logs");
+  if (!logs.is_sequence()) logs.fail("expected a sequence of logs, got " + logs.describe());
+  std::set<std::string> names;
+  bool any_fit = false;
+  for (const ConfigNode& e : logs.elements()) {
+    LogSource s = read_log(e);
+    if (!names.insert(s.name).second) e.at("name").fail("expected a unique log name, got '" + s.name + "' twice");
+    any_fit = any_fit || !s.holdout;
+    c.logs.push_back(std::move(s));
+  }
+  if (!any_fit) logs.fail("expected at least one log that is not a holdout");
+
+  if (root.has("cost")) {
+    const ConfigNode cost = root.at("cost");
+    require_map(cost, "a map {weights}");
+    cost.allow_keys({"weights"});
+    const ConfigNode w = cost.at("weights");
+    require_map(w, "a map {position, orientation, angular_velocity}");
+    w.allow_keys({"position", "orientation", "angular_velocity"});
+    c.weights.position = read_non_negative(w, "position", c.weights.position);
+    c.weights.orientation = read_non_negative(w, "orientation", c.weights.orientation);
+    c.weights.angular_velocity = read_non_negative(w, "angular_velocity", c.weights.angular_velocity);
+    if (c.weights.position == 0.0 && c.weights.orientation == 0.0 && c.weights.angular_velocity == 0.0)
+      w.fail("expected at least one weight > 0, got all 0");
+    w.finish();
+    cost.finish();
+  }
+  if (root.has("replay")) {
+    const ConfigNode r = root.at("replay");
+    require_map(r, "a map of replay settings");
+    r.allow_keys({"max_step", "input_hold", "initial_state", "initial_window", "initial_fit_degree",
+                  "estimate_initial_pose"});
+    c.replay.max_step = read_positive(r, "max_step", c.replay.max_step);
+    if (r.has("input_hold"))
+      c.replay.hold = r.get_choice("input_hold", {"sample", "midpoint"}) == "sample" ? InputHold::kSample
+                                                                                   : InputHold::kMidpoint;
+    if (r.has("initial_state"))
+      c.replay.initial.source = r.get_choice("initial_state", {"measured", "steady_glide"}) == "measured"
+                                    ? InitialStateSource::kMeasured
+                                    : InitialStateSource::kSteadyGlide;
+    c.replay.initial.window = read_non_negative(r, "initial_window", c.replay.initial.window);
+    if (r.has("initial_fit_degree")) {
+      const long d = r.get_int("initial_fit_degree");
+      if (d != 1 && d != 2) r.at("initial_fit_degree").fail("expected 1 or 2, got " + std::to_string(d));
+      c.replay.initial.degree = static_cast<int>(d);
+    }
+    c.replay.estimate_initial_pose = r.get_bool_or("estimate_initial_pose", c.replay.estimate_initial_pose);
+    r.finish();
+  }
+  if (root.has("pso")) {
+    const ConfigNode p = root.at("pso");
+    require_map(p, "a map of swarm settings");
+    p.allow_keys({"particles", "max_iterations", "stagnation_iterations", "stagnation_tolerance", "seed", "threads",
+                  "inertia", "cognitive", "social"});
+    PsoSettings& s = c.pso;
+    s.particles = static_cast<int>(read_int(p, "particles", s.particles, 2));
+    s.max_iterations = static_cast<int>(read_int(p, "max_iterations", s.max_iterations, 0));
+    s.stagnation_iterations = static_cast<int>(read_int(p, "stagnation_iterations", s.stagnation_iterations, 0));
+    s.stagnation_tolerance = read_non_negative(p, "stagnation_tolerance", s.stagnation_tolerance);
+    s.seed = static_cast<std::uint64_t>(read_int(p, "seed", static_cast<long>(s.seed), 0));
+    s.threads = static_cast<int>(read_int(p, "threads", s.threads, 0));
+    s.inertia = read_non_negative(p, "inertia", s.inertia);
+    s.cognitive = read_non_negative(p, "cognitive", s.cognitive);
+    s.social = read_non_negative(p, "social", s.social);
+    p.finish();
+  }
+  if (root.has("refinement")) {
+    const ConfigNode f = root.at("refinement");
+    require_map(f, "a map {max_iterations, relative_tolerance}");
+    f.allow_keys({"max_iterations", "relative_tolerance"});
+    c.refinement.max_iterations = static_cast<int>(read_int(f, "max_iterations", c.refinement.max_iterations, 0));
+    c.refinement.relative_tolerance = read_non_negative(f, "relative_tolerance", c.refinement.relative_tolerance);
+    f.finish();
+  }
+  if (root.has("identifiability")) {
+    const ConfigNode i = root.at("identifiability");
+    require_map(i, "a map {well_determined_rel_se, sensitivity_change}");
+    i.allow_keys({"well_determined_rel_se", "sensitivity_change"});
+    c.identifiability.well_determined_rel_se =
+        read_positive(i, "well_determined_rel_se", c.identifiability.well_determined_rel_se);
+    if (i.has("sensitivity_change"))
+      c.identifiability.sensitivity_change = i.get_double("sensitivity_change", 1e-6, 0.5);
+    i.finish();
+  }
+  root.finish();
+  return c;
+}
+
+}  // namespace glidetrack
