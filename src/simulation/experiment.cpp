@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "glidetrack/identification/vehicle_parameters.h"
 #include "glidetrack/io/log_columns.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
@@ -70,13 +69,6 @@ std::string fmt(double v, int digits = 4) {
 }
 
 }  // namespace
-
-VehicleParams perturbed(const VehicleParams& nominal, const PlantPerturbation& p) {
-  VehicleParams v = nominal;
-  for (const auto& [name, factor] : p.scale) vehicle_parameter(v, vehicle_parameter_index(name)) *= factor;
-  validate(v);
-  return v;
-}
 
 std::vector<std::string> experiment_log_columns() {
   std::vector<std::string> c = tracking_log_columns();
@@ -203,26 +195,7 @@ ExperimentStudy read_experiment_study(const ConfigNode& root) {
   ExperimentSettings& e = s.settings;
   e.model = load_vehicle_file(root.resolve_path(root.get_string("vehicle")));
   e.plant = e.model;
-  if (root.has("plant")) {
-    const ConfigNode p = root.at("plant");
-    p.allow_keys({"scale"});
-    PlantPerturbation pert;
-    const ConfigNode sc = p.at("scale");
-    for (const std::string& name : sc.keys()) {
-      try {
-        vehicle_parameter_index(name);
-      } catch (const std::invalid_argument& ex) {
-        sc.at(name).fail(std::string("expected a vehicle parameter name: ") + ex.what());
-      }
-      pert.scale.emplace_back(name, sc.get_positive(name));
-    }
-    p.finish();
-    try {
-      e.plant = perturbed(e.model, pert);
-    } catch (const std::invalid_argument& ex) {
-      p.fail(std::string("expected a physical plant: ") + ex.what());
-    }
-  }
+  if (root.has("plant")) e.plant = read_plant(root.at("plant"), e.model);
   e.sim = read_simulation_settings(root);
   if (root.has("initial_v_body")) e.initial_v_B = root.get_vector3("initial_v_body");
   e.tank = load_tank(root.resolve_path(root.get_string("tank")));

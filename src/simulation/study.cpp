@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "glidetrack/simulation/plant.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/references/reference_reader.h"
@@ -34,7 +35,7 @@ std::string fmt(double v, int digits = 4) {
 }  // namespace
 
 SimulationStudy read_simulation_study(const ConfigNode& root) {
-  root.allow_keys({"kind", "name", "description", "vehicle", "controller_presets", "controllers", "initial_state",
+  root.allow_keys({"kind", "name", "description", "vehicle", "plant", "controller_presets", "controllers", "initial_state",
                    "metrics", "trajectories", "paper", "duration", "integration", "control_period", "control_rate",
                    "actuator_limits"});
   SimulationStudy s;
@@ -43,6 +44,8 @@ SimulationStudy read_simulation_study(const ConfigNode& root) {
   s.name = root.get_string("name");
   s.description = root.get_string_or("description", "");
   s.vehicle = load_vehicle_file(root.resolve_path(root.get_string("vehicle")));
+  s.plant = s.vehicle;
+  if (root.has("plant")) s.plant = read_plant(root.at("plant"), s.vehicle);
   const GliderModel model(s.vehicle);
   s.run.sim = read_simulation_settings(root);
   const InitialCondition ic = read_initial_state(root.at("initial_state"), model);
@@ -83,7 +86,8 @@ SimulationStudy read_simulation_study(const ConfigNode& root) {
 }
 
 std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string& out_dir, int threads) {
-  const GliderModel plant(study.vehicle);
+  const GliderModel model(study.vehicle);
+  const GliderModel plant(study.plant);
   std::vector<StudyRun> runs;
   for (const auto& traj : study.trajectories)
     for (const auto& ctl : study.controllers) runs.push_back({traj.first, ctl.name, {}, {}});
@@ -93,7 +97,7 @@ std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string&
       StudyRun& r = runs[i];
       const std::size_t ti = i / study.controllers.size();
       const std::size_t ci = i % study.controllers.size();
-      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], plant);
+      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
       std::unique_ptr<CsvLog> log;
       if (!out_dir.empty()) {
         const std::filesystem::path dir = std::filesystem::path(out_dir) / r.trajectory / r.controller;

@@ -15,6 +15,7 @@
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/simulation/plant.h"
 #include "glidetrack/simulation/tracking.h"
 
 namespace glidetrack {
@@ -28,15 +29,6 @@ struct CurrentModel {
   Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  ///< stationary standard deviation [m/s], >= 0
   double tau = 60.0;                                ///< correlation time [s], > 0
 };
-
-/// How the plant differs from the controller's model: each named VehicleParams field
-/// (identification/vehicle_parameters.h) is multiplied by a factor.
-struct PlantPerturbation {
-  std::vector<std::pair<std::string, double>> scale;
-};
-
-/// Applies a perturbation; throws std::invalid_argument on an unknown name.
-VehicleParams perturbed(const VehicleParams& nominal, const PlantPerturbation& p);
 
 struct ExperimentSettings {
   SimulationSettings sim;         ///< duration, plant step, control period, limits

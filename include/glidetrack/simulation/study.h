@@ -22,7 +22,8 @@ struct SimulationStudy {
   std::string file;
   std::string name;
   std::string description;
-  VehicleParams vehicle;
+  VehicleParams vehicle;  ///< the controllers' model
+  VehicleParams plant;    ///< the simulated vehicle: `vehicle`, optionally scaled by `plant.scale`
   TrackingRunSettings run;
   std::vector<std::pair<std::string, std::shared_ptr<const Reference>>> trajectories;
   std::vector<ControllerSpec> controllers;
