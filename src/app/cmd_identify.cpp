@@ -37,15 +37,6 @@ struct IdentifyOptions {
   bool quiet = false;
 };
 
-std::string python_interpreter() {
-  if (const char* env = std::getenv("GLIDETRACK_PYTHON")) return env;
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-std::string scripts_dir() {
-  if (const char* env = std::getenv("GLIDETRACK_SCRIPTS")) return env;
-  return std::string(GLIDETRACK_SOURCE_DIR) + "/scripts";
-}
 
 int run_identify(const IdentifyOptions& opt) {
   namespace fs = std::filesystem;
@@ -88,10 +79,7 @@ int run_identify(const IdentifyOptions& opt) {
 
     int plot_status = 0;
     if (!opt.no_plots) {
-      const std::string cmd =
-          python_interpreter() + " \"" + scripts_dir() + "/plot_identification.py\" \"" + opt.out + "\"";
-      plot_status = std::system(cmd.c_str());
-      if (plot_status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
+      plot_status = run_plot_script("plot_identification.py", opt.out);
     }
 
     RunInfo info;

@@ -33,15 +33,6 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 }
 
 // Debian's interpreter carries python3-matplotlib; prefer it over others on PATH.
-std::string python_interpreter() {
-  if (const char* env = std::getenv("GLIDETRACK_PYTHON")) return env;
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-std::string scripts_dir() {
-  if (const char* env = std::getenv("GLIDETRACK_SCRIPTS")) return env;
-  return std::string(GLIDETRACK_SOURCE_DIR) + "/scripts";
-}
 
 int run_study_command(const StudyOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
@@ -92,9 +83,7 @@ int run_study_command(const StudyOptions& opt) {
 
   int plot_status = 0;
   if (!opt.no_plots) {
-    const std::string cmd = python_interpreter() + " \"" + scripts_dir() + "/" + script + "\" \"" + opt.out + "\"";
-    plot_status = std::system(cmd.c_str());
-    if (plot_status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
+    plot_status = run_plot_script(script, opt.out);
   }
 
   RunInfo info;

@@ -26,6 +26,16 @@ std::vector<CommandEntry>& command_registry();
 /// The process's command line (argv), recorded by main() for run.json.
 const std::vector<std::string>& command_line();
 
+/// The python interpreter for the figure scripts: $GLIDETRACK_PYTHON, else Debian's
+/// /usr/bin/python3 (which carries python3-matplotlib), else python3 on PATH.
+std::string python_interpreter();
+
+/// Folder of the figure scripts: $GLIDETRACK_SCRIPTS, else the source tree's scripts/.
+std::string scripts_dir();
+
+/// Runs scripts_dir()/script with one directory argument; returns the exit status.
+int run_plot_script(const std::string& script, const std::string& dir);
+
 /// Registers a sub-command at static-initialisation time.
 struct RegisterCommand {
   RegisterCommand(std::string name, CommandSetup setup) {

@@ -2,6 +2,8 @@
 // registers itself through command_registry.h.
 // Exit codes: 0 ok, 1 the run failed, 2 bad input (a ConfigError or a bad argument).
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -22,6 +24,23 @@ std::vector<std::string>& command_line_storage() {
   return args;
 }
 const std::vector<std::string>& command_line() { return command_line_storage(); }
+std::string python_interpreter() {
+  if (const char* env = std::getenv("GLIDETRACK_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+std::string scripts_dir() {
+  if (const char* env = std::getenv("GLIDETRACK_SCRIPTS")) return env;
+  return std::string(GLIDETRACK_SOURCE_DIR) + "/scripts";
+}
+
+int run_plot_script(const std::string& script, const std::string& dir) {
+  const std::string cmd = python_interpreter() + " \"" + scripts_dir() + "/" + script + "\" \"" + dir + "\"";
+  const int status = std::system(cmd.c_str());
+  if (status != 0) std::cerr << "error: plotting failed (" << cmd << ")\n";
+  return status;
+}
+
 }  // namespace glidetrack::app
 
 int main(int argc, char** argv) {

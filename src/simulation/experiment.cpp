@@ -1,19 +1,19 @@
 #include "glidetrack/simulation/experiment.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "glidetrack/io/log_columns.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/references/reference_reader.h"
+#include "glidetrack/simulation/study.h"
+#include "glidetrack/util/parallel.h"
 
 namespace glidetrack {
 
@@ -72,10 +72,11 @@ std::string fmt(double v, int digits = 4) {
 
 std::vector<std::string> experiment_log_columns() {
   std::vector<std::string> c = tracking_log_columns();
-  for (const char* n : {"x_hat", "y_hat", "z_hat", "phi_hat", "theta_hat", "psi_hat", "v1_hat", "v2_hat", "v3_hat",
-                        "w1_hat", "w2_hat", "w3_hat", "imu_phi", "imu_theta", "imu_psi", "depth_meas", "tag_count",
-                        "tag_x", "tag_y", "tag_z", "tag_psi", "dead_reckoning", "time_since_tag", "current_x",
-                        "current_y", "current_z"})
+  for (const char* n :
+       {"x_hat",          "y_hat",          "z_hat",     "phi_hat",   "theta_hat", "psi_hat", "v1_hat",
+        "v2_hat",         "v3_hat",         "w1_hat",    "w2_hat",    "w3_hat",    "imu_phi", "imu_theta",
+        "imu_psi",        "depth_meas",     "tag_count", "tag_x",     "tag_y",     "tag_z",   "tag_psi",
+        "dead_reckoning", "time_since_tag", "current_x", "current_y", "current_z"})
     c.emplace_back(n);
   return c;
 }
@@ -178,15 +179,17 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
   }
   out.truth = acc_truth.result();
   out.estimated = acc_est.result();
-  if (out.truth.samples > 0) out.position_rms_estimation_error = std::sqrt(s_pos / static_cast<double>(out.truth.samples));
+  if (out.truth.samples > 0)
+    out.position_rms_estimation_error = std::sqrt(s_pos / static_cast<double>(out.truth.samples));
   if (log) log->flush();
   return out;
 }
 
 ExperimentStudy read_experiment_study(const ConfigNode& root) {
-  root.allow_keys({"kind", "name", "description", "vehicle", "plant", "controller_presets", "controllers", "duration",
-                   "integration", "control_period", "control_rate", "actuator_limits", "initial_v_body", "tank",
-                   "sensors", "estimator", "current", "trials", "seed", "metrics", "trajectories", "paper"});
+  root.allow_keys({"kind",           "name",     "description",  "vehicle",        "plant",        "controller_presets",
+                   "controllers",    "duration", "integration",  "control_period", "control_rate", "actuator_limits",
+                   "initial_v_body", "tank",     "sensors",      "estimator",      "current",      "trials",
+                   "seed",           "metrics",  "trajectories", "paper"});
   ExperimentStudy s;
   s.file = root.file();
   root.get_choice("kind", {"experiment"});
@@ -231,20 +234,11 @@ ExperimentStudy read_experiment_study(const ConfigNode& root) {
 
   std::vector<std::string> names;
   for (const ConfigNode& n : root.at("controllers").elements()) names.push_back(n.as_string());
-  s.controllers = read_controller_presets(ConfigNode::load_file(root.resolve_path(root.get_string("controller_presets"))),
-                                          names, e.sim.limits);
+  s.controllers = read_controller_presets(
+      ConfigNode::load_file(root.resolve_path(root.get_string("controller_presets"))), names, e.sim.limits);
   const ConfigNode trajs = root.at("trajectories");
   for (const std::string& key : trajs.keys()) s.trajectories.emplace_back(key, read_reference(trajs.at(key)));
-  if (root.has("paper")) {
-    const ConfigNode paper = root.at("paper");
-    for (const std::string& traj : paper.keys())
-      for (const std::string& ctl : paper.at(traj).keys()) {
-        const ConfigNode row = paper.at(traj).at(ctl);
-        row.allow_keys({"e_z", "e_rho", "e_theta", "xi"});
-        for (const char* m : kMetricNames) s.paper[traj][ctl][m] = row.get_non_negative(m);
-        row.finish();
-      }
-  }
+  if (root.has("paper")) s.paper = read_paper_table(root.at("paper"));
   root.finish();
   return s;
 }
@@ -257,28 +251,21 @@ std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, co
   const std::size_t per_run = static_cast<std::size_t>(study.trials);
   const std::size_t jobs = runs.size() * per_run;
   const GliderModel model(study.settings.model);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (std::size_t j = next++; j < jobs; j = next++) {
-      const std::size_t ri = j / per_run, trial = j % per_run;
-      const std::size_t ti = ri / study.controllers.size(), ci = ri % study.controllers.size();
-      ExperimentRun& run = runs[ri];
-      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
-      std::unique_ptr<CsvLog> log;
-      if (!out_dir.empty()) {
-        const auto dir = std::filesystem::path(out_dir) / run.trajectory / run.controller / ("trial_" + std::to_string(trial));
-        std::filesystem::create_directories(dir);
-        log = std::make_unique<CsvLog>((dir / "log.csv").string(), experiment_log_columns());
-      }
-      const std::uint64_t seed = Rng::stream(study.seed, ri * 1000 + trial).next_u64();
-      run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());
+  parallel_for(jobs, threads, [&](std::size_t j) {
+    const std::size_t ri = j / per_run, trial = j % per_run;
+    const std::size_t ti = ri / study.controllers.size(), ci = ri % study.controllers.size();
+    ExperimentRun& run = runs[ri];
+    std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
+    std::unique_ptr<CsvLog> log;
+    if (!out_dir.empty()) {
+      const auto dir =
+          std::filesystem::path(out_dir) / run.trajectory / run.controller / ("trial_" + std::to_string(trial));
+      std::filesystem::create_directories(dir);
+      log = std::make_unique<CsvLog>((dir / "log.csv").string(), experiment_log_columns());
     }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < n; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+    const std::uint64_t seed = Rng::stream(study.seed, ri * 1000 + trial).next_u64();
+    run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());
+  });
   return runs;
 }
 
@@ -303,7 +290,8 @@ std::string experiment_rms_json(const std::vector<ExperimentRun>& runs) {
     for (const char* source : {"truth", "estimated"}) {
       for (const char* m : kMetricNames) {
         std::vector<double> v;
-        for (const TrialMetrics& t : r.trials) v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
+        for (const TrialMetrics& t : r.trials)
+          v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
         const MeanStd ms = mean_std(v);
         char buf[160];
         const std::string key = std::string(source) == "truth" ? m : std::string(m) + "_estimated";
@@ -315,7 +303,8 @@ std::string experiment_rms_json(const std::vector<ExperimentRun>& runs) {
     for (const TrialMetrics& t : r.trials) pos.push_back(t.position_rms_estimation_error);
     const MeanStd pe = mean_std(pos);
     char buf[200];
-    std::snprintf(buf, sizeof buf, "\"position_estimation_rms\": {\"mean\": %.6g, \"std\": %.6g}, \"trials\": %zu, \"completed\": %d}",
+    std::snprintf(buf, sizeof buf,
+                  "\"position_estimation_rms\": {\"mean\": %.6g, \"std\": %.6g}, \"trials\": %zu, \"completed\": %d}",
                   pe.mean, pe.std, r.trials.size(), completed);
     o << buf;
   }
@@ -345,7 +334,8 @@ std::string experiment_table_markdown(const ExperimentStudy& study, const std::v
         o << "| " << m << (std::string(source) == "truth" ? "" : " (from estimate)") << " |";
         for (const ExperimentRun* r : row) {
           std::vector<double> v;
-          for (const TrialMetrics& t : r->trials) v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
+          for (const TrialMetrics& t : r->trials)
+            v.push_back(metric(std::string(source) == "truth" ? t.truth : t.estimated, m));
           const MeanStd ms = mean_std(v);
           o << " " << fmt(ms.mean) << " ± " << fmt(ms.std);
           const auto pt = study.paper.find(traj.first);

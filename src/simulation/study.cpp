@@ -1,16 +1,15 @@
 #include "glidetrack/simulation/study.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-#include <thread>
 
-#include "glidetrack/simulation/plant.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/references/reference_reader.h"
+#include "glidetrack/simulation/plant.h"
+#include "glidetrack/util/parallel.h"
 
 namespace glidetrack {
 
@@ -34,10 +33,24 @@ std::string fmt(double v, int digits = 4) {
 
 }  // namespace
 
+PaperTable read_paper_table(const ConfigNode& paper) {
+  PaperTable table;
+  for (const std::string& traj : paper.keys()) {
+    const ConfigNode t = paper.at(traj);
+    for (const std::string& ctl : t.keys()) {
+      const ConfigNode row = t.at(ctl);
+      row.allow_keys({"e_z", "e_rho", "e_theta", "xi"});
+      for (const char* m : kMetricNames) table[traj][ctl][m] = row.get_non_negative(m);
+      row.finish();
+    }
+  }
+  return table;
+}
+
 SimulationStudy read_simulation_study(const ConfigNode& root) {
-  root.allow_keys({"kind", "name", "description", "vehicle", "plant", "controller_presets", "controllers", "initial_state",
-                   "metrics", "trajectories", "paper", "duration", "integration", "control_period", "control_rate",
-                   "actuator_limits"});
+  root.allow_keys({"kind", "name", "description", "vehicle", "plant", "controller_presets", "controllers",
+                   "initial_state", "metrics", "trajectories", "paper", "duration", "integration", "control_period",
+                   "control_rate", "actuator_limits"});
   SimulationStudy s;
   s.file = root.file();
   if (root.get_choice("kind", {"simulation"}) != "simulation") root.fail("expected kind: simulation");
@@ -69,18 +82,7 @@ SimulationStudy read_simulation_study(const ConfigNode& root) {
   for (const std::string& key : trajs.keys()) s.trajectories.emplace_back(key, read_reference(trajs.at(key)));
   if (s.trajectories.empty()) trajs.fail("expected at least one trajectory");
 
-  if (root.has("paper")) {
-    const ConfigNode paper = root.at("paper");
-    for (const std::string& traj : paper.keys()) {
-      const ConfigNode t = paper.at(traj);
-      for (const std::string& ctl : t.keys()) {
-        const ConfigNode row = t.at(ctl);
-        row.allow_keys({"e_z", "e_rho", "e_theta", "xi"});
-        for (const char* m : kMetricNames) s.paper[traj][ctl][m] = row.get_non_negative(m);
-        row.finish();
-      }
-    }
-  }
+  if (root.has("paper")) s.paper = read_paper_table(root.at("paper"));
   root.finish();
   return s;
 }
@@ -91,28 +93,20 @@ std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string&
   std::vector<StudyRun> runs;
   for (const auto& traj : study.trajectories)
     for (const auto& ctl : study.controllers) runs.push_back({traj.first, ctl.name, {}, {}});
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      StudyRun& r = runs[i];
-      const std::size_t ti = i / study.controllers.size();
-      const std::size_t ci = i % study.controllers.size();
-      std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
-      std::unique_ptr<CsvLog> log;
-      if (!out_dir.empty()) {
-        const std::filesystem::path dir = std::filesystem::path(out_dir) / r.trajectory / r.controller;
-        std::filesystem::create_directories(dir);
-        r.log_path = (dir / "log.csv").string();
-        log = std::make_unique<CsvLog>(r.log_path, tracking_log_columns());
-      }
-      r.result = run_tracking(plant, *controller, *study.trajectories[ti].second, study.run, log.get());
+  parallel_for(runs.size(), threads, [&](std::size_t i) {
+    StudyRun& r = runs[i];
+    const std::size_t ti = i / study.controllers.size();
+    const std::size_t ci = i % study.controllers.size();
+    std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
+    std::unique_ptr<CsvLog> log;
+    if (!out_dir.empty()) {
+      const std::filesystem::path dir = std::filesystem::path(out_dir) / r.trajectory / r.controller;
+      std::filesystem::create_directories(dir);
+      r.log_path = (dir / "log.csv").string();
+      log = std::make_unique<CsvLog>(r.log_path, tracking_log_columns());
     }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(runs.size())));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < n; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+    r.result = run_tracking(plant, *controller, *study.trajectories[ti].second, study.run, log.get());
+  });
   return runs;
 }
 

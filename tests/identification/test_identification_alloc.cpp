@@ -1,6 +1,5 @@
 // The replay inside a cost evaluation allocates nothing. Global operator new is replaced in
-// this executable by a counting version (tests/alloc/test_no_alloc.cpp does the same for
-// the model and the simulation loop); the tests count the allocations of one evaluation
+// this executable by the counting version of tests/support/counting_allocator.h; the tests count the allocations of one evaluation
 // after a warm-up call.
 #include <gtest/gtest.h>
 
@@ -11,21 +10,7 @@
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/identification/trajectory_cost.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-void* counted(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_allocator.h"
 
 using namespace glidetrack;
 
@@ -43,9 +28,9 @@ FlightLog glide_log(std::size_t samples) {
 
 long allocations_of(const TrajectoryCost& cost, const VehicleParams& p) {
   cost(p);  // warm-up
-  const long before = g_allocations.load();
+  const long before = glidetrack::test::allocation_count();
   const double J = cost(p);
-  const long n = g_allocations.load() - before;
+  const long n = glidetrack::test::allocation_count() - before;
   EXPECT_TRUE(std::isfinite(J));
   return n;
 }

@@ -69,7 +69,7 @@ struct ExperimentStudy {
   std::uint64_t seed = 1;
   std::vector<std::pair<std::string, std::shared_ptr<const Reference>>> trajectories;
   std::vector<ControllerSpec> controllers;
-  std::map<std::string, std::map<std::string, std::map<std::string, double>>> paper;  ///< Table 3
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> paper;  ///< Table 3 (PaperTable)
 };
 
 ExperimentStudy read_experiment_study(const ConfigNode& root);

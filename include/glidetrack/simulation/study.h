@@ -17,6 +17,11 @@ namespace glidetrack {
 
 /// RMS values quoted by the paper for one (trajectory, controller).
 using PaperRow = std::map<std::string, double>;  // e_z, e_rho, e_theta, xi
+/// trajectory -> controller -> row, as written under `paper:` in a study file.
+using PaperTable = std::map<std::string, std::map<std::string, PaperRow>>;
+
+/// Reads a `paper:` map {trajectory: {controller: {e_z, e_rho, e_theta, xi}}}.
+PaperTable read_paper_table(const ConfigNode& paper);
 
 struct SimulationStudy {
   std::string file;
@@ -27,7 +32,7 @@ struct SimulationStudy {
   TrackingRunSettings run;
   std::vector<std::pair<std::string, std::shared_ptr<const Reference>>> trajectories;
   std::vector<ControllerSpec> controllers;
-  std::map<std::string, std::map<std::string, PaperRow>> paper;  ///< trajectory -> controller -> row
+  PaperTable paper;
 };
 
 /// Reads a study file (config/studies/*.yaml with kind: simulation).
