@@ -69,3 +69,15 @@ TEST(CliStudy, ShortSimulationStudyWritesTableRmsAndLogs) {
             "e_theta,xi,e_psi");
   EXPECT_NE(read_text(dir.file("out/run.json")).find("\"kind\""), std::string::npos);
 }
+
+TEST(CliFeasibility, LinearGlideIsFlyableAndEq21IsNot) {
+  TempDir dir;
+  const CliResult ok = run_cli({"feasibility", "--reference", "linear_glide"}, dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("flyable in steady glide within the limits"), std::string::npos) << ok.out;
+  const CliResult bad = run_cli({"feasibility", "--reference", "eq21", "--duration", "420"}, dir);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.out.find("no steady glide"), std::string::npos) << bad.out;
+  const CliResult unknown = run_cli({"feasibility", "--reference", "nope"}, dir);
+  EXPECT_EQ(unknown.exit_code, 2);
+}
