@@ -51,14 +51,19 @@ TEST(CliStudy, NegativeSensorNoiseIsABadInput) {
   EXPECT_NE(r.err.find("camera.noise.position_sigma0"), std::string::npos) << r.err;
 }
 
-TEST(CliStudy, ShortSimulationStudyWritesTableRmsAndLogs) {
+TEST(CliStudy, ShortSimulationStudyWritesTableRmsLogsAndFigures) {
   TempDir dir;
   std::string study = read_text(src("config/studies/paper_simulation.yaml"));
   study = std::regex_replace(study, std::regex("\\.\\./"), src("config/"));
   study = std::regex_replace(study, std::regex("duration: 600\\.0"), "duration: 30.0");
   write_text(dir.file("study.yaml"), study);
-  const CliResult r = run_cli({"study", dir.file("study.yaml"), "--out", dir.file("out"), "--no-plots"}, dir);
+  const CliResult r = run_cli({"study", dir.file("study.yaml"), "--out", dir.file("out")}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* png : {"out/linear.png", "out/sawtooth.png"}) {
+    const std::string bytes = read_text(dir.file(png));
+    ASSERT_GT(bytes.size(), 10000u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
   const std::string rms = read_text(dir.file("out/rms.json"));
   EXPECT_NE(rms.find("\"linear\""), std::string::npos);
   EXPECT_NE(rms.find("\"proposed\": {\"e_z\""), std::string::npos);
