@@ -1,0 +1,96 @@
+// The robot runtime: the 10 Hz loop of Sec. 5.3 on the robot's computer.
+//
+// Each cycle, on an absolute deadline grid (loop_timing.h):
+//   read sensors (one write of all reads, one read window) -> ControlCycle (estimate, control,
+//   failsafe) -> send the actuator command -> log one row -> wait for the next deadline.
+//
+// Clock (docs/robot.md, "Shared clock"):
+//   local   the runtime's own monotonic clock; for the real robot server.
+//   server  the simulated server's clock, read with R,clock, at connection. Free-running
+//           servers: runtime time = server time, paced in wall-clock time scaled by the
+//           server's speed. Stepped servers: the runtime advances the server by one period
+//           (S,step) instead of sleeping, so a run goes as fast as both sides compute.
+//
+// Failsafe (failsafe.h): latched at the first trigger; from then on the safe input is sent,
+// the loop keeps reading and logging, a lost connection is retried (reconnect.attempts
+// times, reconnect.interval apart), and the run ends `hold` seconds later. A stop request
+// (SIGINT/SIGTERM in the CLI) ends the run at once with the safe input sent and the log
+// complete.
+#pragma once
+
+#include <atomic>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/robot/control_cycle.h"
+#include "glidetrack/robot/loop_timing.h"
+#include "glidetrack/robot/robot_link.h"
+
+namespace glidetrack {
+
+enum class ClockSource { kLocal, kServer };
+
+struct RuntimeSettings {
+  double rate = 10.0;              ///< control rate [Hz], > 0
+  double duration = 60.0;          ///< mission length [s], > 0
+  ClockSource clock = ClockSource::kLocal;
+  int reconnect_attempts = 5;      ///< connection attempts after a loss (and at start), >= 0
+  double reconnect_interval = 0.5; ///< between attempts [s], >= 0
+  ChannelMask channels = kAllChannels;  ///< channels read every cycle
+  ErrorSettings metric_errors;     ///< errors logged (c = pi/9, as the paper reports them)
+};
+
+/// Throws std::invalid_argument on a bad value.
+void validate(const RuntimeSettings& s);
+
+struct RuntimeResult {
+  bool completed = false;          ///< the mission ran its full duration without a failsafe
+  FailsafeReason failsafe = FailsafeReason::kNone;
+  double failsafe_time = 0.0;      ///< mission time of the trigger [s]
+  std::string message;             ///< why the run ended early, or empty
+  long cycles = 0;
+  double t_end = 0.0;              ///< mission time of the last cycle [s]
+  TimingSummary timing;
+  LinkStats link;
+};
+
+/// Column names of the runtime log: the tracking-log columns, then the runtime's own
+/// (docs/robot.md, "Log").
+std::vector<std::string> runtime_log_columns();
+
+class RobotRuntime {
+ public:
+  /// Keeps references to link and cycle, which must outlive the runtime.
+  RobotRuntime(RobotLink& link, ControlCycle& cycle, RuntimeSettings settings);
+  ~RobotRuntime();
+
+  void open_log(const std::string& path);
+  /// Event lines (connection, failsafe, end) go to this file, and to stderr if echo.
+  void open_events(const std::string& path, bool echo);
+
+  /// Runs the mission from the launch state x0 and actuator positions u0. `stop` is polled
+  /// every cycle and during waits (set it from a signal handler: it is lock-free); its value,
+  /// if non-zero, is the signal number reported.
+  RuntimeResult run(const State& x0, const Input& u0, const std::atomic<int>& stop);
+
+ private:
+  void event(double t, const std::string& text);
+  bool try_connect(double t, const char* why);
+  void write_row(double t_mission, double t_clock, const SensorFrame& frame, const CycleResult& r, bool sent,
+                 double late, double compute, bool overrun, long skipped);
+
+  RobotLink& link_;
+  ControlCycle& cycle_;
+  RuntimeSettings settings_;
+  std::unique_ptr<CsvLog> log_;
+  std::vector<double> row_;
+  std::FILE* events_ = nullptr;
+  bool echo_ = false;
+  double wall0_ = 0.0;
+  int attempts_left_ = 0;
+  double last_attempt_ = -1e300;
+};
+
+}  // namespace glidetrack

@@ -1,0 +1,158 @@
+// The simulated robot server: the text protocol of text_protocol.h on 127.0.0.1, backed by the
+// plant (GliderModel with rate- and range-limited actuators, RK4 at a fixed step, as in
+// simulation.h) and the sensor models of estimation/ (SensorSuite: rates, latencies, seeded
+// noise, AprilTag camera).
+//
+// Shared clock (docs/robot.md, "Shared clock"). The server owns simulated time t:
+//   stepped      t advances only on S,step,<dt>, -- the client paces the run, as fast as both
+//                sides compute; lines are handled in order, so the reads that follow a step
+//                see the state after it. Deterministic: in-process and two-process runs of
+//                the same pipeline see the plant at the same instants.
+//   free-running t = speed * (wall-clock time since start); speed 1 is real time.
+// R,clock, tells a client which, so it can put its own clock on the server's.
+//
+// Sensors are sampled lazily: a read at time t calls SensorSuite::sample(t, x(t)) once per
+// distinct t, as an in-process loop does once per control cycle. Depth and IMU replies hold the
+// newest sample; a tags reply reports each camera frame once.
+//
+// The server is single-threaded (one poll loop); run() returns when `stop` becomes true or the
+// wall-clock lifetime ends.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glidetrack/estimation/sensor_suite.h"
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/model/glider_model.h"
+#include "glidetrack/robot/actuator_wiring.h"
+#include "glidetrack/robot/faults.h"
+#include "glidetrack/robot/tcp.h"
+#include "glidetrack/robot/text_protocol.h"
+#include "glidetrack/util/random.h"
+
+namespace glidetrack {
+
+struct SimServerSettings {
+  bool stepped = true;        ///< clock mode (see above)
+  double speed = 1.0;         ///< free-running: server seconds per wall second, > 0
+  double dt = 0.01;           ///< plant integration step [s], > 0
+  int reply_digits = 9;       ///< significant digits of the numbers in replies, 1..17
+  double log_period = 0.1;    ///< plant log interval [s], > 0; a multiple of dt
+  std::vector<FaultSpec> faults;  ///< schedule, in server time
+  std::uint64_t seed = 1;     ///< garbage lines (the sensors have their own seed)
+  int max_clients = 4;        ///< concurrent connections, >= 1
+};
+
+/// Throws std::invalid_argument on a bad value.
+void validate(const SimServerSettings& s);
+
+/// Counters since start.
+struct SimServerStats {
+  long connections = 0;
+  long lines = 0;
+  long reads = 0;
+  long commands = 0;           ///< S,inputsPos applied
+  long commands_rejected = 0;  ///< S,inputsPos with a non-finite value (never applied)
+  long steps = 0;
+  long invalid_lines = 0;
+  long faults = 0;             ///< faults started
+};
+
+class SimRobotServer {
+ public:
+  /// The server copies everything it is given. Listens on 127.0.0.1:port (0: a free port).
+  SimRobotServer(const GliderModel& model, const ActuatorWiring& wiring, const SensorConfig& sensors,
+                 const Tank& tank, std::uint64_t sensor_seed, const Vector12& x0, const Input& u0,
+                 SimServerSettings settings, int port);
+  ~SimRobotServer();
+  SimRobotServer(const SimRobotServer&) = delete;
+  SimRobotServer& operator=(const SimRobotServer&) = delete;
+
+  int port() const { return listener_.port(); }
+
+  /// Writes the plant log (base log columns and the server's own) to path.
+  void open_log(const std::string& path);
+  /// Event lines ("t=... fault dropout for 1 s") go to this file and to stderr if `echo`.
+  void open_events(const std::string& path, bool echo);
+
+  /// Starts a fault now (F line semantics).
+  void inject(FaultKind kind, double duration, double value);
+
+  /// Serves until stop is true or max_wall seconds have passed.
+  void run(const std::atomic<bool>& stop, double max_wall);
+  /// One iteration of the loop, waiting at most max_wait seconds for I/O.
+  void poll_once(double max_wait);
+
+  double time() const { return t_; }
+  const Vector12& state() const { return x_; }
+  const Input& achieved() const { return achieved_; }
+  const Input& command() const { return command_; }
+  const SimServerStats& stats() const { return stats_; }
+  int clients() const;
+
+ private:
+  struct Client {
+    TcpStream stream;
+    struct Pending {
+      double release;  // wall-clock [s]
+      std::string bytes;
+    };
+    std::deque<Pending> pending;
+  };
+
+  void advance_to(double t_target);
+  void plant_step(double h);
+  void maybe_log();
+  void start_fault(const FaultSpec& f);
+  void expire_faults();
+  bool active(FaultKind k) const;
+  void handle_line(Client& c, std::string_view line);
+  void reply(Client& c, std::string_view bytes);
+  void sample_sensors();
+  std::size_t format_channel(SensorChannel ch, char* buf, std::size_t cap);
+  std::size_t garbage_line(char* buf, std::size_t cap);
+  void event(const std::string& text);
+  void flush_pending(double now);
+
+  GliderModel model_;
+  ActuatorWiring wiring_;
+  SensorSuite sensors_;
+  SimServerSettings settings_;
+  TcpListener listener_;
+  std::vector<std::unique_ptr<Client>> clients_;
+
+  double t_ = 0.0;
+  Vector12 x_;
+  Input achieved_;
+  Input command_;
+  RobotActuators command_raw_;
+  double wall0_ = 0.0;
+  long log_index_ = 0;
+
+  // Lazily sampled sensors.
+  bool sampled_ = false;
+  double t_sampled_ = 0.0;
+  ImuSample imu_;
+  DepthSample depth_;
+  CameraFrame camera_;  // newest frame not yet reported
+  bool camera_pending_ = false;
+
+  // Faults: end time per kind (server time or wall time), < 0 when inactive.
+  double fault_end_[kNumFaultKinds];
+  double delay_ = 0.0;
+  std::size_t next_scheduled_ = 0;
+  std::vector<FaultSpec> schedule_;
+
+  Rng garbage_rng_;
+  SimServerStats stats_;
+  std::unique_ptr<CsvLog> log_;
+  std::FILE* events_ = nullptr;
+  bool echo_events_ = false;
+};
+
+}  // namespace glidetrack

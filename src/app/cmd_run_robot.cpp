@@ -1,0 +1,140 @@
+// glidetrack run-robot CONFIG.yaml --out DIR [--host H] [--port N] [--duration S]
+// The 10 Hz control runtime of the robot (docs/robot.md): connects to a robot server over
+// TCP and runs read sensors -> estimate -> control -> command every period, logging every
+// cycle to DIR/log.csv, events to DIR/events.log and a summary with loop timing to
+// DIR/run.json. SIGINT/SIGTERM end the run with the safe state commanded.
+// Exit 0: mission complete (or stopped by a signal); 1: failsafe or no connection; 2: bad input.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "command_registry.h"
+#include "glidetrack/io/run_info.h"
+#include "glidetrack/io/sha256.h"
+#include "glidetrack/robot/robot_config.h"
+
+namespace glidetrack::app {
+
+const std::vector<std::string>& command_line();  // main.cpp
+
+namespace {
+
+std::atomic<int> g_stop{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set from a signal handler");
+
+void on_stop_signal(int sig) { g_stop.store(sig); }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a signal cuts the current wait short
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+}
+
+struct RunRobotOptions {
+  std::string config;
+  std::string out;
+  std::string host;
+  int port = 0;
+  double duration = 0.0;
+  bool quiet = false;
+};
+
+void add_timing(RunInfo& info, const char* name, const Percentiles& p) {
+  const std::string n(name);
+  info.extra_numbers.emplace_back(n + "_p50_s", p.p50);
+  info.extra_numbers.emplace_back(n + "_p99_s", p.p99);
+  info.extra_numbers.emplace_back(n + "_max_s", p.max);
+}
+
+int run_robot(const RunRobotOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  RunRobotConfig cfg = load_run_robot_config(opt.config);
+  if (!opt.host.empty()) cfg.link.host = opt.host;
+  if (opt.port != 0) cfg.link.port = opt.port;
+  if (opt.duration > 0.0) cfg.runtime.duration = opt.duration;
+
+  const GliderModel model(cfg.vehicle);
+  Estimator estimator(model, cfg.estimator);
+  std::unique_ptr<Controller> controller = make_controller(cfg.controller, model);
+  FailsafeMonitor failsafe(cfg.failsafe);
+  const TextProtocol protocol(cfg.protocol);
+  RobotLink link(protocol, cfg.link);
+  ControlCycle cycle(estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
+                     1.0 / cfg.runtime.rate);
+  RobotRuntime runtime(link, cycle, cfg.runtime);
+
+  std::filesystem::create_directories(opt.out);
+  const std::filesystem::path out(opt.out);
+  runtime.open_log((out / "log.csv").string());
+  runtime.open_events((out / "events.log").string(), !opt.quiet);
+
+  install_stop_handlers();
+  State x0;
+  x0.x = cfg.launch.x;
+  const RuntimeResult r = runtime.run(x0, cfg.launch.achieved, g_stop);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  RunInfo info;
+  info.command = "run-robot";
+  info.arguments = command_line();
+  info.scenario = opt.config;
+  info.scenario_sha256 = sha256_file_hex(opt.config);
+  info.wall_time_s = wall;
+  info.control_steps = r.cycles;
+  info.t_end = r.t_end;
+  info.stop_reason = r.completed ? "completed" : (r.failsafe == FailsafeReason::kSignal ? "signal" : "failsafe");
+  if (r.cycles == 0 && !r.completed) info.stop_reason = "no_connection";
+  info.message = r.message;
+  info.extra_strings.emplace_back("controller", cfg.controller.name);
+  info.extra_strings.emplace_back("reference", cfg.reference_name);
+  info.extra_strings.emplace_back("server", cfg.link.host + ":" + std::to_string(cfg.link.port));
+  info.extra_strings.emplace_back("failsafe", failsafe_reason_name(r.failsafe));
+  info.extra_numbers.emplace_back("failsafe_time_s", r.failsafe_time);
+  info.extra_numbers.emplace_back("rate_hz", cfg.runtime.rate);
+  add_timing(info, "period_jitter", r.timing.period_error);
+  add_timing(info, "start_lateness", r.timing.start_lateness);
+  add_timing(info, "cycle_compute", r.timing.compute);
+  info.extra_numbers.emplace_back("overruns", static_cast<double>(r.timing.overruns));
+  info.extra_numbers.emplace_back("skipped_deadlines", static_cast<double>(r.timing.skipped_deadlines));
+  info.extra_numbers.emplace_back("read_timeouts", static_cast<double>(r.link.read_timeouts));
+  info.extra_numbers.emplace_back("late_replies_dropped", static_cast<double>(r.link.late_dropped));
+  info.extra_numbers.emplace_back("commands_sent", static_cast<double>(r.link.commands_sent));
+  info.extra_numbers.emplace_back("reconnects", static_cast<double>(r.link.connects > 0 ? r.link.connects - 1 : 0));
+  write_run_info(info, (out / "run.json").string());
+
+  const TimingSummary& tm = r.timing;
+  std::cout << "run-robot: " << r.cycles << " cycles, t_end = " << r.t_end << " s, "
+            << (r.completed ? "mission complete" : r.message) << "\n"
+            << "  loop period jitter p50/p99/max = " << tm.period_error.p50 * 1e3 << " / " << tm.period_error.p99 * 1e3
+            << " / " << tm.period_error.max * 1e3 << " ms; start lateness p50/p99/max = "
+            << tm.start_lateness.p50 * 1e3 << " / " << tm.start_lateness.p99 * 1e3 << " / "
+            << tm.start_lateness.max * 1e3 << " ms; overruns " << tm.overruns << "; skipped " << tm.skipped_deadlines
+            << "\n  wrote " << (out / "log.csv").string() << "\n";
+  if (r.completed || r.failsafe == FailsafeReason::kSignal) return kExitOk;
+  return kExitFailure;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<RunRobotOptions>();
+  CLI::App* cmd = app.add_subcommand("run-robot", "Run the 10 Hz control runtime against a robot server");
+  cmd->add_option("config", opt->config, "runtime config (config/robot/run_*.yaml)")->required();
+  cmd->add_option("--out", opt->out, "output directory for log.csv, events.log and run.json")->required();
+  cmd->add_option("--host", opt->host, "robot server address (overrides robot.host)");
+  cmd->add_option("--port", opt->port, "robot server port (overrides robot.port)")->check(CLI::Range(1, 65535));
+  cmd->add_option("--duration", opt->duration, "mission length [s] (overrides loop.duration)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", opt->quiet, "do not echo events to stderr");
+  return [opt] { return run_robot(*opt); };
+}
+
+static RegisterCommand reg("run-robot", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

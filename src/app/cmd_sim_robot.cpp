@@ -1,0 +1,85 @@
+// glidetrack sim-robot CONFIG.yaml --port N [--out DIR] [--port-file FILE] [--lifetime S]
+// The simulated robot server (docs/robot.md): the robot server's text protocol on
+// 127.0.0.1:N, backed by the plant and the sensor models. --port 0 picks a free port; the
+// chosen port is printed ("listening on 127.0.0.1:PORT") and, with --port-file, written to
+// FILE (atomically) for scripts and tests. Runs until SIGINT/SIGTERM or --lifetime seconds.
+#include <signal.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "command_registry.h"
+#include "glidetrack/robot/robot_config.h"
+
+namespace glidetrack::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_stop_signal(int) { g_stop.store(true); }
+
+struct SimRobotOptions {
+  std::string config;
+  int port = 5005;
+  std::string out;
+  std::string port_file;
+  double lifetime = 0.0;
+  bool quiet = false;
+};
+
+int run_sim_robot(const SimRobotOptions& opt) {
+  const SimRobotConfig cfg = load_sim_robot_config(opt.config);
+  const GliderModel model(cfg.vehicle);
+  SimRobotServer server(model, cfg.wiring, cfg.sensors, cfg.tank, cfg.sensor_seed, cfg.initial.x, cfg.initial.achieved,
+                        cfg.server, opt.port);
+  if (!opt.out.empty()) {
+    std::filesystem::create_directories(opt.out);
+    server.open_log((std::filesystem::path(opt.out) / "plant.csv").string());
+    server.open_events((std::filesystem::path(opt.out) / "events.log").string(), !opt.quiet);
+  } else {
+    server.open_events("", !opt.quiet);
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  if (!opt.port_file.empty()) {
+    const std::string tmp = opt.port_file + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << server.port() << "\n";
+      if (!f) throw std::runtime_error("cannot write " + tmp);
+    }
+    std::filesystem::rename(tmp, opt.port_file);
+  }
+  std::cout << "sim-robot: listening on 127.0.0.1:" << server.port() << " ("
+            << (cfg.server.stepped ? "stepped clock" : "free-running clock, speed " + std::to_string(cfg.server.speed))
+            << ")" << std::endl;
+  server.run(g_stop, opt.lifetime > 0.0 ? opt.lifetime : 1e12);
+  const SimServerStats& s = server.stats();
+  std::cout << "sim-robot: stopped at t = " << server.time() << " s; " << s.connections << " connections, "
+            << s.reads << " reads, " << s.commands << " commands (" << s.commands_rejected << " rejected), " << s.steps
+            << " steps, " << s.invalid_lines << " invalid lines, " << s.faults << " faults" << std::endl;
+  return kExitOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto opt = std::make_shared<SimRobotOptions>();
+  CLI::App* cmd = app.add_subcommand("sim-robot", "Serve the robot protocol from a simulated robot");
+  cmd->add_option("config", opt->config, "server config (config/robot/sim_*.yaml)")->required();
+  cmd->add_option("--port", opt->port, "TCP port on 127.0.0.1; 0 picks a free one")->check(CLI::Range(0, 65535));
+  cmd->add_option("--out", opt->out, "output directory for plant.csv and events.log");
+  cmd->add_option("--port-file", opt->port_file, "write the listening port to this file");
+  cmd->add_option("--lifetime", opt->lifetime, "stop after this many wall-clock seconds")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", opt->quiet, "do not echo events to stderr");
+  return [opt] { return run_sim_robot(*opt); };
+}
+
+static RegisterCommand reg("sim-robot", setup);
+
+}  // namespace
+}  // namespace glidetrack::app

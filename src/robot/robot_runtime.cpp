@@ -1,0 +1,281 @@
+#include "glidetrack/robot/robot_runtime.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+#include "glidetrack/io/log_columns.h"
+#include "glidetrack/simulation/tracking.h"
+
+namespace glidetrack {
+
+namespace {
+constexpr const char* kOwnColumns[] = {
+    "t_clock",   "t_wall",      "meas_depth",  "meas_phi",    "meas_theta",  "meas_psi",    "meas_w1",
+    "meas_w2",   "meas_w3",     "meas_tags",   "meas_tag_x",  "meas_tag_y",  "meas_tag_z",  "meas_tag_psi",
+    "st_depth",  "st_attitude", "st_rates",    "st_tags",     "st_inputs",   "ctrl_m0",     "ctrl_rp1",
+    "ctrl_delta", "mass_pct",   "pump_pct",    "servo_deg",   "sent",        "failsafe",    "connected",
+    "owed",      "sigma_x",     "sigma_y",     "sigma_z",     "sigma_psi",   "dead_reckoning", "late",
+    "compute",   "overrun",     "skipped"};
+constexpr std::size_t kNumOwn = sizeof(kOwnColumns) / sizeof(kOwnColumns[0]);
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+void validate(const RuntimeSettings& s) {
+  if (!(std::isfinite(s.rate) && s.rate > 0.0)) throw std::invalid_argument("runtime: rate must be > 0");
+  if (!(std::isfinite(s.duration) && s.duration > 0.0)) throw std::invalid_argument("runtime: duration must be > 0");
+  if (s.reconnect_attempts < 0) throw std::invalid_argument("runtime: reconnect attempts must be >= 0");
+  if (!(std::isfinite(s.reconnect_interval) && s.reconnect_interval >= 0.0))
+    throw std::invalid_argument("runtime: reconnect interval must be >= 0");
+}
+
+std::vector<std::string> runtime_log_columns() {
+  std::vector<std::string> c = tracking_log_columns();
+  for (const char* n : kOwnColumns) c.emplace_back(n);
+  return c;
+}
+
+RobotRuntime::RobotRuntime(RobotLink& link, ControlCycle& cycle, RuntimeSettings settings)
+    : link_(link), cycle_(cycle), settings_(settings) {
+  validate(settings_);
+}
+
+RobotRuntime::~RobotRuntime() {
+  if (events_) std::fclose(events_);
+}
+
+void RobotRuntime::open_log(const std::string& path) {
+  const std::vector<std::string> cols = runtime_log_columns();
+  log_ = std::make_unique<CsvLog>(path, cols);
+  row_.assign(cols.size(), 0.0);
+}
+
+void RobotRuntime::open_events(const std::string& path, bool echo) {
+  if (!path.empty()) {
+    events_ = std::fopen(path.c_str(), "w");
+    if (!events_) throw std::runtime_error("cannot open " + path + " for writing");
+  }
+  echo_ = echo;
+}
+
+void RobotRuntime::event(double t, const std::string& text) {
+  char head[64];
+  std::snprintf(head, sizeof(head), "t=%.3f wall=%.3f ", t, monotonic_now() - wall0_);
+  if (events_) {
+    std::fprintf(events_, "%s%s\n", head, text.c_str());
+    std::fflush(events_);
+  }
+  if (echo_) std::cerr << "run-robot: " << head << text << "\n";
+}
+
+bool RobotRuntime::try_connect(double t, const char* why) {
+  const LinkSettings& ls = link_.settings();
+  std::string error;
+  last_attempt_ = t;
+  const bool ok = link_.connect(ls.connect_timeout, error);
+  event(t, std::string(why) + ": " + (ok ? "connected to " : "cannot connect to ") + ls.host + ":" +
+               std::to_string(ls.port) + (ok ? "" : " (" + error + ")"));
+  return ok;
+}
+
+void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame& f, const CycleResult& r, bool sent,
+                             double late, double compute, bool overrun, long skipped) {
+  if (!log_) return;
+  const Estimate& est = cycle_.estimate();
+  double* row = row_.data();
+  fill_base_row(t_mission, est.x.x, r.achieved, r.command, row);
+  double* p = row + kBaseLogColumns;
+  const Eigen::Vector4d& P = r.reference.P;
+  *p++ = P[0];
+  *p++ = P[1];
+  *p++ = P[2];
+  *p++ = P[3];
+  *p++ = r.errors.e_rho;
+  *p++ = r.errors.e_z;
+  *p++ = r.errors.e_theta;
+  *p++ = r.errors.xi;
+  *p++ = r.errors.e_psi;
+  auto meas = [&](SensorChannel c, double v) { return f.ok(c) ? v : kNaN; };
+  *p++ = t_clock;
+  *p++ = monotonic_now() - wall0_;
+  *p++ = meas(SensorChannel::kDepth, f.depth);
+  for (int i = 0; i < 3; ++i) *p++ = meas(SensorChannel::kAttitude, f.rpy[i]);
+  for (int i = 0; i < 3; ++i) *p++ = meas(SensorChannel::kRates, f.w_B[i]);
+  const bool tag = f.ok(SensorChannel::kTags) && f.n_tags > 0;
+  *p++ = f.ok(SensorChannel::kTags) ? static_cast<double>(f.n_tags) : kNaN;
+  for (int i = 0; i < 3; ++i) *p++ = tag ? f.tags[0].p_I[i] : kNaN;
+  *p++ = tag ? f.tags[0].psi : kNaN;
+  for (int i = 0; i < kNumSensorChannels; ++i) *p++ = static_cast<double>(f.status[static_cast<std::size_t>(i)]);
+  *p++ = r.controller_ran ? r.controller_output.m0 : kNaN;
+  *p++ = r.controller_ran ? r.controller_output.rp1 : kNaN;
+  *p++ = r.controller_ran ? r.controller_output.delta : kNaN;
+  *p++ = r.actuators.mass_pct;
+  *p++ = r.actuators.pump_pct;
+  *p++ = r.actuators.servo_deg;
+  *p++ = sent ? 1.0 : 0.0;
+  *p++ = static_cast<double>(cycle_.failsafe().reason());
+  *p++ = link_.connected() ? 1.0 : 0.0;
+  *p++ = static_cast<double>(link_.owed());
+  for (int i = 0; i < 4; ++i) *p++ = est.sigma[i];
+  *p++ = est.health.dead_reckoning ? 1.0 : 0.0;
+  *p++ = late;
+  *p++ = compute;
+  *p++ = overrun ? 1.0 : 0.0;
+  *p++ = static_cast<double>(skipped);
+  log_->write_row(row, row_.size());
+}
+
+RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::atomic<int>& stop) {
+  static_assert(kNumOwn == 38, "update docs/robot.md when the log changes");
+  RuntimeResult res;
+  const double period = 1.0 / settings_.rate;
+  wall0_ = monotonic_now();
+  attempts_left_ = settings_.reconnect_attempts;
+
+  // Connect, retrying within the limits.
+  bool ok = try_connect(0.0, "start");
+  while (!ok && attempts_left_ > 0 && stop.load() == 0) {
+    --attempts_left_;
+    sleep_until_monotonic(monotonic_now() + settings_.reconnect_interval);
+    ok = try_connect(monotonic_now() - wall0_, "start, retry");
+  }
+  if (!ok) {
+    res.message = "cannot connect to the robot server: " + link_.last_error();
+    res.link = link_.stats();
+    return res;
+  }
+  attempts_left_ = settings_.reconnect_attempts;
+
+  // The runtime clock: t_clock = t_ref + speed * (wall - wall_ref), or stepped.
+  bool stepped = false;
+  double speed = 1.0, t_ref = 0.0, wall_ref = monotonic_now();
+  if (settings_.clock == ClockSource::kServer) {
+    ServerClock sc;
+    const IoStatus s = link_.query_clock(sc, link_.settings().connect_timeout);
+    if (s != IoStatus::kOk) {
+      res.message = "the robot server reports no clock (R,clock,): use robot.clock: local for a real robot";
+      event(0.0, res.message);
+      link_.disconnect("no clock");
+      res.link = link_.stats();
+      return res;
+    }
+    stepped = sc.stepped;
+    speed = sc.speed;
+    t_ref = sc.t;
+    wall_ref = monotonic_now();
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "server clock: t = %.6f s, %s", sc.t,
+                  stepped ? "stepped" : ("free-running at speed " + std::to_string(speed)).c_str());
+    event(0.0, buf);
+  }
+  double t_virtual = t_ref;
+  auto now_clock = [&]() { return stepped ? t_virtual : t_ref + speed * (monotonic_now() - wall_ref); };
+  auto wall_of = [&](double tc) { return wall_ref + (tc - t_ref) / speed; };
+
+  const double t0 = now_clock();
+  DeadlineGrid grid(t0, period);
+  const double hold = cycle_.failsafe().settings().hold;
+  LoopTimingStats timing(period / speed,
+                         static_cast<std::size_t>((settings_.duration + hold) * settings_.rate) + 16, !stepped);
+  cycle_.reset(x0, u0);
+  SensorFrame frame;
+  frame.reset_status();
+  double t_prev = 0.0;
+  bool first = true;
+  FailsafeReason announced = FailsafeReason::kNone;
+
+  for (;;) {
+    const double deadline = grid.deadline();
+    const double start_wall = monotonic_now();
+    const double t_clock = stepped ? deadline : now_clock();
+    const double t = t_clock - t0;
+
+    // A stop request latches the failsafe before this cycle, so this cycle sends the safe state.
+    const int sig = stop.load();
+    if (sig != 0)
+      cycle_.trigger(FailsafeReason::kSignal, t, "stop requested (signal " + std::to_string(sig) + ")");
+
+    bool connected = link_.connected();
+    if (connected) {
+      if (link_.read_sensors(settings_.channels, frame) != IoStatus::kOk || !link_.connected()) {
+        event(t, "connection lost: " + link_.last_error());
+        connected = false;
+      }
+    } else {
+      frame.reset_status();
+    }
+    const CycleResult& r = cycle_.step(t, first ? 0.0 : t - t_prev, frame, connected);
+    if (cycle_.failsafe().active() && announced == FailsafeReason::kNone) {
+      announced = cycle_.failsafe().reason();
+      event(t, std::string("failsafe ") + failsafe_reason_name(announced) + ": " + cycle_.failsafe().message() +
+                   "; commanding the safe state (m0 min, rp1 and delta centred)");
+    }
+    bool sent = false;
+    if (link_.connected()) {
+      sent = link_.send_command(r.actuators) == IoStatus::kOk;
+      if (!link_.connected()) event(t, "connection lost: " + link_.last_error());
+    }
+
+    const double end_wall = monotonic_now();
+    const bool overrun = !stepped && end_wall > wall_of(deadline + period);
+    const long skipped = grid.advance(now_clock());
+    const double deadline_wall = stepped ? start_wall : wall_of(deadline);
+    timing.record(deadline_wall, start_wall, end_wall, skipped);
+    write_row(t, t_clock, frame, r, sent, start_wall - deadline_wall, end_wall - start_wall, overrun, skipped);
+    ++res.cycles;
+    res.t_end = t;
+    t_prev = t;
+    first = false;
+
+    // End of the run.
+    if (sig != 0) {
+      res.message = cycle_.failsafe().message();
+      break;
+    }
+    if (cycle_.failsafe().active() && t - cycle_.failsafe().trigger_time() >= hold - 1e-9 * period) {
+      res.message = std::string("failsafe ") + failsafe_reason_name(cycle_.failsafe().reason()) + ": " +
+                    cycle_.failsafe().message();
+      break;
+    }
+    if (!cycle_.failsafe().active() && t >= settings_.duration - 1e-6 * period) {
+      res.completed = true;
+      break;
+    }
+
+    // Reconnect within the limits.
+    if (!link_.connected() && attempts_left_ > 0 && t - last_attempt_ >= settings_.reconnect_interval) {
+      --attempts_left_;
+      try_connect(t, "reconnect");
+    }
+
+    // Wait for the next deadline.
+    if (stepped) {
+      if (link_.connected()) {
+        link_.send_step(period);
+      } else {
+        sleep_until_monotonic(start_wall + period);  // no server clock to follow: real time
+      }
+      t_virtual = grid.deadline();
+    } else {
+      sleep_until_monotonic(wall_of(grid.deadline()));
+    }
+  }
+
+  // Every run ends with the safe state commanded.
+  if (link_.connected()) {
+    link_.send_command(cycle_.safe_actuators());
+    event(res.t_end, res.completed ? "mission complete; safe state commanded" : "run ended; safe state commanded");
+  } else {
+    event(res.t_end, "run ended without a connection; the safe state could not be commanded");
+  }
+  if (log_) log_->flush();
+  res.failsafe = cycle_.failsafe().reason();
+  res.failsafe_time = cycle_.failsafe().trigger_time();
+  res.timing = timing.summary();
+  res.link = link_.stats();
+  return res;
+}
+
+}  // namespace glidetrack

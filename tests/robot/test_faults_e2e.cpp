@@ -1,0 +1,252 @@
+// Fault drills with sim-robot and run-robot as separate processes in real time: every injected
+// fault brings the documented failsafe within one control period plus the timeout, the
+// runtime commands the safe state, and its log and event file say why. Also the clean stop on
+// SIGTERM and the reconnect after a dropped connection.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <regex>
+#include <thread>
+
+#include "glidetrack/io/csv_log.h"
+#include "glidetrack/robot/actuator_wiring.h"
+#include "glidetrack/robot/failsafe.h"
+#include "glidetrack/robot/tcp.h"
+#include "robot_configs.h"
+
+using namespace glidetrack;
+using namespace glidetrack::test;
+
+namespace {
+
+constexpr double kPeriod = 0.1;
+constexpr double kTimeout = 0.5;
+
+long count_lines(const std::string& path) {
+  std::ifstream f(path);
+  long n = 0;
+  std::string line;
+  while (std::getline(f, line)) ++n;
+  return n;
+}
+
+bool wait_for_rows(const std::string& path, long rows, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (count_lines(path) > rows) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+void send_line(int port, const std::string& line) {
+  std::string err;
+  TcpStream s = TcpStream::connect("127.0.0.1", port, 2.0, err);
+  ASSERT_TRUE(s.valid()) << err;
+  ASSERT_EQ(s.send_all(line, monotonic_now() + 1.0), IoStatus::kOk);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
+// Server time of the first "fault <kind>" event: "t=12.340 wall=... fault dropout for ...".
+double fault_time(const std::string& events, const std::string& kind) {
+  const std::regex re("t=([0-9.]+) wall=[0-9.]+ fault " + kind);
+  std::smatch m;
+  if (!std::regex_search(events, m, re)) return NAN;
+  return std::stod(m[1].str());
+}
+
+struct Drill {
+  CsvTable log;
+  std::string events;
+  int exit_code = -1;
+  double t_fault = NAN;
+};
+
+// Both processes in real time; the fault is injected by a protocol line once the runtime runs.
+Drill run_drill(const std::string& name, const std::string& fault_line, const std::string& kind, RunOptions ro = {}) {
+  Drill d;
+  const std::string dir = fresh_dir(name);
+  SimOptions so;
+  so.clock = "free";
+  write_file(dir + "/sim.yaml", sim_yaml(so));
+  ro.duration = 60.0;
+  ro.hold = ro.hold == 3.0 ? 0.5 : ro.hold;
+  write_file(dir + "/run.yaml", run_yaml(ro));
+  Child sim({"sim-robot", dir + "/sim.yaml", "--port", "0", "--port-file", dir + "/port", "--out", dir + "/sim",
+             "--lifetime", std::to_string(120.0 * time_scale()), "--quiet"},
+            dir + "/sim.out");
+  const int port = wait_for_port_file(dir + "/port", 30.0 * time_scale());
+  EXPECT_GT(port, 0) << read_text(dir + "/sim.out");
+  if (port == 0) return d;
+  Child run({"run-robot", dir + "/run.yaml", "--port", std::to_string(port), "--out", dir + "/run", "--quiet"},
+            dir + "/run.out");
+  EXPECT_TRUE(wait_for_rows(dir + "/run/log.csv", 15, 30.0 * time_scale())) << read_text(dir + "/run.out");
+  send_line(port, fault_line);
+  d.exit_code = run.wait(30.0 * time_scale());
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(10.0 * time_scale()), 0);
+  d.log = read_csv(dir + "/run/log.csv");
+  d.events = read_text(dir + "/run/events.log");
+  d.t_fault = fault_time(read_text(dir + "/sim/events.log"), kind);
+  return d;
+}
+
+// The documented failsafe: the first row with a failsafe code has the expected reason within
+// `bound` seconds of the fault, every earlier row has none, and from the trigger on the safe
+// input is commanded and logged.
+void expect_failsafe(const Drill& d, FailsafeReason reason, double bound) {
+  ASSERT_EQ(d.exit_code, 1);
+  ASSERT_TRUE(std::isfinite(d.t_fault));
+  const int c_fs = d.log.column("failsafe"), c_tc = d.log.column("t_clock");
+  const int c_m0 = d.log.column("m0_cmd"), c_rp1 = d.log.column("rp1_cmd"), c_delta = d.log.column("delta_cmd");
+  ASSERT_GE(c_fs, 0);
+  long first = -1;
+  for (std::size_t i = 0; i < d.log.rows.size(); ++i) {
+    if (d.log.rows[i][static_cast<std::size_t>(c_fs)] != 0.0) {
+      first = static_cast<long>(i);
+      break;
+    }
+  }
+  ASSERT_GE(first, 1) << "no failsafe logged";
+  const auto& row = d.log.rows[static_cast<std::size_t>(first)];
+  EXPECT_EQ(static_cast<int>(row[static_cast<std::size_t>(c_fs)]), static_cast<int>(reason));
+  const double latency = row[static_cast<std::size_t>(c_tc)] - d.t_fault;
+  EXPECT_GE(latency, -0.02);
+  EXPECT_LE(latency, bound) << "failsafe " << latency << " s after the fault";
+  // The rows before the trigger were in normal operation, so the fault caused it.
+  EXPECT_GT(d.log.rows[static_cast<std::size_t>(first - 1)][static_cast<std::size_t>(c_tc)], 0.5);
+  const Input safe = safe_input(ActuatorLimits::paper());
+  for (std::size_t i = static_cast<std::size_t>(first); i < d.log.rows.size(); ++i) {
+    EXPECT_EQ(d.log.rows[i][static_cast<std::size_t>(c_fs)], static_cast<double>(reason));
+    EXPECT_EQ(d.log.rows[i][static_cast<std::size_t>(c_m0)], safe.m0);
+    EXPECT_EQ(d.log.rows[i][static_cast<std::size_t>(c_rp1)], 0.0);
+    EXPECT_EQ(d.log.rows[i][static_cast<std::size_t>(c_delta)], 0.0);
+  }
+  // The runtime kept logging for the hold time after the trigger.
+  EXPECT_GE(d.log.rows.back()[static_cast<std::size_t>(c_tc)] - row[static_cast<std::size_t>(c_tc)], 0.5 - 1e-9);
+  EXPECT_NE(d.events.find(std::string("failsafe ") + failsafe_reason_name(reason)), std::string::npos) << d.events;
+}
+
+double slack() { return 0.05 * time_scale(); }
+
+}  // namespace
+
+TEST(FaultDrill, SensorDropoutGivesSensorTimeout) {
+  const Drill d = run_drill("dropout", "F,dropout,10,\n", "dropout");
+  expect_failsafe(d, FailsafeReason::kSensorTimeout, kPeriod + kTimeout + slack());
+  EXPECT_NE(d.events.find("last reply: not_available"), std::string::npos) << d.events;
+}
+
+TEST(FaultDrill, NonFiniteReadingsGiveTheNonFiniteFailsafeAtOnce) {
+  const Drill d = run_drill("nan", "F,nan,10,\n", "nan");
+  expect_failsafe(d, FailsafeReason::kNonFiniteMeasurement, kPeriod + slack());
+}
+
+TEST(FaultDrill, GarbageLinesGiveSensorTimeout) {
+  const Drill d = run_drill("garbage", "F,garbage,10,\n", "garbage");
+  expect_failsafe(d, FailsafeReason::kSensorTimeout, kPeriod + kTimeout + slack());
+  EXPECT_NE(d.events.find("last reply: malformed"), std::string::npos) << d.events;
+}
+
+TEST(FaultDrill, AStalledConnectionGivesSensorTimeout) {
+  const Drill d = run_drill("stall", "F,stall,10,\n", "stall");
+  expect_failsafe(d, FailsafeReason::kSensorTimeout, kPeriod + kTimeout + slack());
+  EXPECT_NE(d.events.find("last reply: timeout"), std::string::npos) << d.events;
+}
+
+TEST(FaultDrill, RepliesDelayedPastTheReadWindowGiveSensorTimeout) {
+  const Drill d = run_drill("delay", "F,delay,10,0.3,\n", "delay");
+  expect_failsafe(d, FailsafeReason::kSensorTimeout, kPeriod + kTimeout + slack());
+}
+
+TEST(FaultDrill, ABrokenConnectionGivesConnectionLostAtOnce) {
+  RunOptions ro;
+  ro.reconnect_attempts = 0;
+  const Drill d = run_drill("disconnect", "F,disconnect,10,\n", "disconnect", ro);
+  expect_failsafe(d, FailsafeReason::kConnectionLost, kPeriod + slack());
+}
+
+TEST(FaultDrill, TheRuntimeReconnectsAfterTheConnectionReturns) {
+  // Given a 1 s disconnect and reconnects every 0.3 s, and a 4 s hold
+  RunOptions ro;
+  ro.hold = 4.0;
+  ro.reconnect_interval = 0.3;
+  const Drill d = run_drill("reconnect", "F,disconnect,1.0,\n", "disconnect", ro);
+  expect_failsafe(d, FailsafeReason::kConnectionLost, kPeriod + slack());
+  // Then a reconnect succeeds after the fault, and the runtime commands the safe state on it
+  EXPECT_NE(d.events.find("reconnect: connected"), std::string::npos) << d.events;
+  const int c_conn = d.log.column("connected"), c_sent = d.log.column("sent");
+  ASSERT_GE(c_conn, 0);
+  const auto& last = d.log.rows.back();
+  EXPECT_EQ(last[static_cast<std::size_t>(c_conn)], 1.0);
+  EXPECT_EQ(last[static_cast<std::size_t>(c_sent)], 1.0);
+}
+
+TEST(FaultDrill, ScheduledFaultFromTheServerConfigAlsoTriggers) {
+  // The config path of fault injection: a dropout scheduled at server time 3 s.
+  SimOptions so;
+  so.clock = "stepped";
+  so.faults = "  - {at: 3.0, kind: dropout, duration: 5.0}\n";
+  RunOptions ro;
+  ro.duration = 10.0;
+  ro.hold = 1.0;
+  const TwoProcessRun r = run_two_processes("scheduled", so, ro, 60.0 * time_scale());
+  ASSERT_EQ(r.run_exit, 1) << read_text(r.dir + "/run.out");
+  const CsvTable log = read_csv(r.run_log());
+  const int c_fs = log.column("failsafe"), c_t = log.column("t");
+  double t_first = NAN;
+  for (const auto& row : log.rows) {
+    if (row[static_cast<std::size_t>(c_fs)] != 0.0) {
+      EXPECT_EQ(row[static_cast<std::size_t>(c_fs)], static_cast<double>(FailsafeReason::kSensorTimeout));
+      t_first = row[static_cast<std::size_t>(c_t)];
+      break;
+    }
+  }
+  // Stepped clock: the replies of the cycle at t = 3.0 are the first unavailable ones; the
+  // trigger is the first cycle more than 0.5 s after the last valid reply at t = 2.9.
+  EXPECT_NEAR(t_first, 3.5, 1e-6);
+}
+
+TEST(StopSignal, SigtermEndsTheRunWithTheSafeStateCommandedAndTheLogComplete) {
+  const std::string dir = fresh_dir("sigterm");
+  SimOptions so;
+  so.clock = "free";
+  write_file(dir + "/sim.yaml", sim_yaml(so));
+  RunOptions ro;
+  ro.duration = 60.0;
+  write_file(dir + "/run.yaml", run_yaml(ro));
+  Child sim({"sim-robot", dir + "/sim.yaml", "--port", "0", "--port-file", dir + "/port", "--out", dir + "/sim",
+             "--lifetime", std::to_string(120.0 * time_scale()), "--quiet"},
+            dir + "/sim.out");
+  const int port = wait_for_port_file(dir + "/port", 30.0 * time_scale());
+  ASSERT_GT(port, 0);
+  Child run({"run-robot", dir + "/run.yaml", "--port", std::to_string(port), "--out", dir + "/run", "--quiet"},
+            dir + "/run.out");
+  ASSERT_TRUE(wait_for_rows(dir + "/run/log.csv", 10, 30.0 * time_scale()));
+  // When SIGTERM arrives
+  run.signal(SIGTERM);
+  // Then the runtime exits 0 promptly
+  EXPECT_EQ(run.wait(5.0 * time_scale()), 0) << read_text(dir + "/run.out");
+  std::this_thread::sleep_for(std::chrono::duration<double>(0.3 * time_scale()));
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(10.0 * time_scale()), 0);
+  // And its last logged cycle is the signal failsafe with the safe input
+  const CsvTable log = read_csv(dir + "/run/log.csv");
+  ASSERT_GE(log.rows.size(), 10u);
+  const auto& last = log.rows.back();
+  EXPECT_EQ(last[static_cast<std::size_t>(log.column("failsafe"))], static_cast<double>(FailsafeReason::kSignal));
+  const Input safe = safe_input(ActuatorLimits::paper());
+  EXPECT_EQ(last[static_cast<std::size_t>(log.column("m0_cmd"))], safe.m0);
+  EXPECT_EQ(last[static_cast<std::size_t>(log.column("sent"))], 1.0);
+  EXPECT_NE(read_text(dir + "/run/events.log").find("stop requested (signal 15)"), std::string::npos);
+  // And the server's last command is the safe one, in the robot's units
+  ActuatorWiring w;
+  w.map = miniglider_params().actuator_map;
+  const RobotActuators a = to_robot(w, safe);
+  const CsvTable plant = read_csv(dir + "/sim/plant.csv");
+  ASSERT_FALSE(plant.rows.empty());
+  EXPECT_NEAR(plant.rows.back()[static_cast<std::size_t>(plant.column("pump_pct_cmd"))], a.pump_pct, 0.005);
+  EXPECT_NEAR(plant.rows.back()[static_cast<std::size_t>(plant.column("mass_pct_cmd"))], a.mass_pct, 0.005);
+  EXPECT_EQ(plant.rows.back()[static_cast<std::size_t>(plant.column("servo_deg_cmd"))], 0.0);
+}
