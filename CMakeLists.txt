@@ -68,6 +68,8 @@ if(GLIDETRACK_BUILD_TESTS)
       endif()
     endif()
   endforeach()
+  # The robot-protocol fuzzer (libFuzzer, ASan, UBSan) as a bounded-time CTest test.
+  add_subdirectory(fuzz)
 endif()
 
 if(GLIDETRACK_BUILD_BENCHMARKS)

@@ -2,5 +2,5 @@
 # Configures and builds glidetrack in ./build (Release, warnings as errors).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGLIDETRACK_WERROR=ON >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGLIDETRACK_WERROR=ON -DGLIDETRACK_FUZZ_SECONDS="${GLIDETRACK_FUZZ_SECONDS:-30}" >/dev/null
 cmake --build build --parallel "$(nproc)"

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
+  clang libclang-rt-14-dev
 )
 if [ -n "${GLIDETRACK_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$GLIDETRACK_EXTRA_PACKAGES"
