@@ -270,21 +270,10 @@ std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, co
 }
 
 std::string experiment_rms_json(const std::vector<ExperimentRun>& runs) {
-  std::ostringstream o;
-  o << "{\n";
-  std::string current;
-  bool first_traj = true, first_ctl = true;
+  std::vector<JsonEntry> entries;
   for (const ExperimentRun& r : runs) {
-    if (r.trajectory != current) {
-      if (!first_traj) o << "\n  },\n";
-      o << "  \"" << r.trajectory << "\": {\n";
-      current = r.trajectory;
-      first_traj = false;
-      first_ctl = true;
-    }
-    if (!first_ctl) o << ",\n";
-    first_ctl = false;
-    o << "    \"" << r.controller << "\": {";
+    std::ostringstream o;
+    o << "{";
     int completed = 0;
     for (const TrialMetrics& t : r.trials) completed += t.completed ? 1 : 0;
     for (const char* source : {"truth", "estimated"}) {
@@ -307,10 +296,9 @@ std::string experiment_rms_json(const std::vector<ExperimentRun>& runs) {
                   "\"position_estimation_rms\": {\"mean\": %.6g, \"std\": %.6g}, \"trials\": %zu, \"completed\": %d}",
                   pe.mean, pe.std, r.trials.size(), completed);
     o << buf;
+    entries.push_back({r.trajectory, r.controller, o.str()});
   }
-  if (!first_traj) o << "\n  }\n";
-  o << "}\n";
-  return o.str();
+  return nested_json(entries);
 }
 
 std::string experiment_table_markdown(const ExperimentStudy& study, const std::vector<ExperimentRun>& runs) {

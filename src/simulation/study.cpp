@@ -110,33 +110,34 @@ std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string&
   return runs;
 }
 
-std::string rms_json(const std::vector<StudyRun>& runs) {
+std::string nested_json(const std::vector<JsonEntry>& entries) {
   std::ostringstream o;
   o << "{\n";
-  std::string current;
-  bool first_traj = true, first_ctl = true;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const JsonEntry& e = entries[i];
+    const bool first_of_traj = i == 0 || entries[i - 1].trajectory != e.trajectory;
+    const bool last_of_traj = i + 1 == entries.size() || entries[i + 1].trajectory != e.trajectory;
+    if (first_of_traj) o << "  \"" << e.trajectory << "\": {\n";
+    o << "    \"" << e.controller << "\": " << e.body << (last_of_traj ? "\n" : ",\n");
+    if (last_of_traj) o << (i + 1 == entries.size() ? "  }\n" : "  },\n");
+  }
+  o << "}\n";
+  return o.str();
+}
+
+std::string rms_json(const std::vector<StudyRun>& runs) {
+  std::vector<JsonEntry> entries;
   for (const StudyRun& r : runs) {
-    if (r.trajectory != current) {
-      if (!first_traj) o << "\n  },\n";
-      o << "  \"" << r.trajectory << "\": {\n";
-      current = r.trajectory;
-      first_traj = false;
-      first_ctl = true;
-    }
-    if (!first_ctl) o << ",\n";
-    first_ctl = false;
     const TrackingMetrics& m = r.result.metrics;
     char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "    \"%s\": {\"e_z\": %.6g, \"e_rho\": %.6g, \"e_theta\": %.6g, \"xi\": %.6g, "
+                  "{\"e_z\": %.6g, \"e_rho\": %.6g, \"e_theta\": %.6g, \"xi\": %.6g, "
                   "\"final_e_rho\": %.6g, \"max_e_rho\": %.6g, \"completed\": %s}",
-                  r.controller.c_str(), m.e_z, m.e_rho, m.e_theta, m.xi, m.final_e_rho, m.max_e_rho,
+                  m.e_z, m.e_rho, m.e_theta, m.xi, m.final_e_rho, m.max_e_rho,
                   r.result.run.reason == StopReason::kCompleted ? "true" : "false");
-    o << buf;
+    entries.push_back({r.trajectory, r.controller, buf});
   }
-  if (!first_traj) o << "\n  }\n";
-  o << "}\n";
-  return o.str();
+  return nested_json(entries);
 }
 
 std::string table_markdown(const SimulationStudy& study, const std::vector<StudyRun>& runs) {

@@ -50,6 +50,13 @@ struct StudyRun {
 /// trajectory-major, controller-minor order.
 std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string& out_dir, int threads);
 
+/// {"<trajectory>": {"<controller>": <body>, ...}, ...} from entries in trajectory-major order;
+/// each body is a JSON object's text. Shared by the simulation and experiment studies.
+struct JsonEntry {
+  std::string trajectory, controller, body;
+};
+std::string nested_json(const std::vector<JsonEntry>& entries);
+
 /// rms.json: {"<trajectory>": {"<controller>": {"e_z":..,"e_rho":..,"e_theta":..,"xi":..,
 /// "final_e_rho":..,"max_e_rho":..,"completed":true}}}
 std::string rms_json(const std::vector<StudyRun>& runs);
