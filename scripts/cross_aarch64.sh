@@ -84,6 +84,10 @@ if [ -e /proc/sys/fs/binfmt_misc/qemu-aarch64 ] && "$build/glidetrack" --version
 else
   log "no binfmt_misc handler for aarch64: child processes go through GLIDETRACK_TEST_EMULATOR"
   export GLIDETRACK_TEST_EMULATOR="$qemu"
+  # Tests that start the CLI themselves (cli.*, the identify command tests) cannot run an
+  # aarch64 child without the kernel handler; they ran natively already.
+  log "leaving out the tests that start the aarch64 CLI as a child process"
+  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:+$CROSS_TEST_EXCLUDE|}^cli\\.|Cli\\."
 fi
 export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-4}"
 ctest_args=(--test-dir "$build" --output-on-failure --parallel "$jobs" --timeout 1800)
