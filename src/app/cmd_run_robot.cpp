@@ -18,7 +18,6 @@
 
 namespace glidetrack::app {
 
-const std::vector<std::string>& command_line();  // main.cpp
 
 namespace {
 
