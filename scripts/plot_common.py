@@ -148,3 +148,25 @@ def rms(values):
     a = np.asarray(values, dtype=float)
     a = a[np.isfinite(a)]
     return float(np.sqrt(np.mean(a * a))) if a.size else float("nan")
+
+
+def draw_paths_3d(ax3d, logs, names, linewidth=1.4):
+    """Draws each controller's 3-D path (start marked) and the reference on top, taken from the
+    first log. Returns the legend handles and the x, y, z samples drawn, for axis scaling."""
+    from matplotlib.lines import Line2D
+    ref = logs[names[0]]
+    xs, ys, zs = [ref["x_d"]], [ref["y_d"]], [ref["z_d"]]
+    handles = [Line2D([], [], color="black", linestyle="--", linewidth=1.6, label="reference")]
+    for i, name in enumerate(names):
+        log = logs[name]
+        label, colour = controller_style(name, i)
+        ax3d.plot(log["x"], log["y"], log["z"], color=colour, linewidth=linewidth)
+        ax3d.scatter(log["x"][:1], log["y"][:1], log["z"][:1], color=colour, marker="o", s=25)
+        xs.append(log["x"])
+        ys.append(log["y"])
+        zs.append(log["z"])
+        handles.append(Line2D([], [], color=colour, linewidth=1.6, label=label))
+    # The reference goes on top, so it stays visible where the paths converge onto it.
+    ax3d.plot(ref["x_d"], ref["y_d"], ref["z_d"], color="black", linestyle="--", linewidth=1.6)
+    ax3d.scatter(ref["x_d"][:1], ref["y_d"][:1], ref["z_d"][:1], color="black", marker="o", s=25)
+    return handles, np.concatenate(xs), np.concatenate(ys), np.concatenate(zs)

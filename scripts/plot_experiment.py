@@ -35,7 +35,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_common import (EXPERIMENT_COLUMNS, RAD_TO_DEG, LogError,  # noqa: E402
-                         body_to_inertial, controller_style, np, ordered_controllers, plt, read_log, rms,
+                         body_to_inertial, controller_style, draw_paths_3d, np, ordered_controllers, plt,
+                         read_log, rms,
                          shade_spans)
 from plot_study import ERROR_PANELS, INPUT_PANELS, PAPER_LIMITS, _limit_command_axis  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
@@ -243,22 +244,9 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
         ax.sharex(err_axes[0])
 
     # (a) 3-D paths against the reference, inside the tank.
-    ref = logs[names[0]]
-    all_x, all_y, all_z = [ref["x_d"]], [ref["y_d"]], [ref["z_d"]]
-    handles = [Line2D([], [], color="black", linestyle="--", linewidth=1.6, label="reference")]
     _tank_edges(ax3d)
-    for i, name in enumerate(names):
-        log = logs[name]
-        label, colour = controller_style(name, i)
-        ax3d.plot(log["x"], log["y"], log["z"], color=colour, linewidth=1.3)
-        ax3d.scatter(log["x"][:1], log["y"][:1], log["z"][:1], color=colour, marker="o", s=25)
-        all_x.append(log["x"])
-        all_y.append(log["y"])
-        all_z.append(log["z"])
-        handles.append(Line2D([], [], color=colour, linewidth=1.6, label=label))
-    ax3d.plot(ref["x_d"], ref["y_d"], ref["z_d"], color="black", linestyle="--", linewidth=1.5)
-    ax3d.scatter(ref["x_d"][:1], ref["y_d"][:1], ref["z_d"][:1], color="black", marker="o", s=25)
-    stretch = _set_3d_box(ax3d, np.concatenate(all_x), np.concatenate(all_y), np.concatenate(all_z))
+    handles, all_x, all_y, all_z = draw_paths_3d(ax3d, logs, names, linewidth=1.3)
+    stretch = _set_3d_box(ax3d, all_x, all_y, all_z)
     ax3d.set_xlabel("x [m]", labelpad=8)
     ax3d.set_ylabel("y [m]", labelpad=8)
     ax3d.set_zlabel("z, depth [m]", labelpad=4)

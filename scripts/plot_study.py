@@ -23,7 +23,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import (KG_TO_G, M_TO_MM, RAD_TO_DEG, LogError, controller_style,  # noqa: E402
+from plot_common import (KG_TO_G, M_TO_MM, RAD_TO_DEG, LogError, controller_style, draw_paths_3d,  # noqa: E402
                          np, ordered_controllers, plt, read_log)
 from matplotlib.lines import Line2D  # noqa: E402
 
@@ -99,22 +99,8 @@ def plot_trajectory(runs, out_path, title=None, show_limits=False):
         ax.sharex(err_axes[0])
 
     # (a) 3-D paths. The reference is the same in every log; it is taken from the first.
-    ref = logs[names[0]]
-    all_x, all_y, all_z = [ref["x_d"]], [ref["y_d"]], [ref["z_d"]]
-    handles = [Line2D([], [], color="black", linestyle="--", linewidth=1.6, label="reference")]
-    for i, name in enumerate(names):
-        log = logs[name]
-        label, colour = controller_style(name, i)
-        ax3d.plot(log["x"], log["y"], log["z"], color=colour, linewidth=1.4)
-        ax3d.scatter(log["x"][:1], log["y"][:1], log["z"][:1], color=colour, marker="o", s=25)
-        all_x.append(log["x"])
-        all_y.append(log["y"])
-        all_z.append(log["z"])
-        handles.append(Line2D([], [], color=colour, linewidth=1.6, label=label))
-    # The reference goes on top, so it stays visible where the paths converge onto it.
-    ax3d.plot(ref["x_d"], ref["y_d"], ref["z_d"], color="black", linestyle="--", linewidth=1.6)
-    ax3d.scatter(ref["x_d"][:1], ref["y_d"][:1], ref["z_d"][:1], color="black", marker="o", s=25)
-    _set_3d_aspect(ax3d, np.concatenate(all_x), np.concatenate(all_y), np.concatenate(all_z))
+    handles, all_x, all_y, all_z = draw_paths_3d(ax3d, logs, names)
+    _set_3d_aspect(ax3d, all_x, all_y, all_z)
     ax3d.set_xlabel("x [m]", labelpad=10)
     ax3d.set_ylabel("y [m]", labelpad=10)
     ax3d.set_zlabel("z, depth [m]", labelpad=8)
