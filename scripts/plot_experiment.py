@@ -38,7 +38,7 @@ from plot_common import (EXPERIMENT_COLUMNS, RAD_TO_DEG, LogError,  # noqa: E402
                          body_to_inertial, controller_style, draw_paths_3d, np, ordered_controllers, plt,
                          read_log, rms,
                          shade_spans)
-from plot_study import ERROR_PANELS, INPUT_PANELS, PAPER_LIMITS, _limit_command_axis  # noqa: E402
+from plot_study import ERROR_PANELS, INPUT_PANELS, draw_input_panel  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
@@ -268,21 +268,8 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
         ax.set_xlabel("t [s]")
 
     # (f)-(h) inputs, commanded dashed and achieved solid.
-    for ax, (col, panel, unit, scale) in zip(in_axes, INPUT_PANELS):
-        for i, name in reversed(list(enumerate(names))):
-            _, colour = controller_style(name, i)
-            log = logs[name]
-            ax.plot(log["t"], log[col + "_cmd"] * scale, color=colour, linestyle="--", linewidth=0.7, alpha=0.7)
-            ax.plot(log["t"], log[col] * scale, color=colour, linewidth=1.2)
-        achieved = np.concatenate([logs[n][col] for n in names]) * scale
-        commanded = np.concatenate([logs[n][col + "_cmd"] for n in names]) * scale
-        if _limit_command_axis(ax, achieved, commanded, PAPER_LIMITS[col], False):
-            ax.text(0.99, 0.97, "commands beyond\nthe axis clipped", transform=ax.transAxes, ha="right", va="top",
-                    fontsize=7, color="dimgrey", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
-        ax.set_title(panel, fontsize=10)
-        ax.set_ylabel(unit)
-        ax.set_xlabel("t [s]")
-        ax.grid(True, alpha=0.4)
+    for ax, spec in zip(in_axes, INPUT_PANELS):
+        draw_input_panel(ax, logs, names, spec, compact=True)
 
     # (i) statistics over trials.
     n_trials = []

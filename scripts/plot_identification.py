@@ -11,22 +11,9 @@ Angles are plotted in degrees. Only python3, numpy and matplotlib are used.
 import os
 import sys
 
-try:
-    import numpy as np
-    import matplotlib
-except ImportError:  # a python3 on PATH other than Debian's: try Debian's packages
-    sys.path.append("/usr/lib/python3/dist-packages")
-    try:
-        import numpy as np
-        import matplotlib
-    except ImportError as e:
-        sys.exit("plot_identification: needs numpy and matplotlib (Debian: python3-numpy, "
-                 "python3-matplotlib; run with /usr/bin/python3): %s" % e)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import RAD_TO_DEG, np, plt  # noqa: E402  (numpy, matplotlib with the Agg backend)
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-RAD_TO_DEG = 180.0 / np.pi
 CHANNELS = [("x", "x [m]", 1.0), ("y", "y [m]", 1.0), ("z", "z (depth) [m]", 1.0),
             ("phi", "roll phi [deg]", RAD_TO_DEG), ("theta", "pitch theta [deg]", RAD_TO_DEG),
             ("psi", "yaw psi [deg]", RAD_TO_DEG),

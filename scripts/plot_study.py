@@ -75,6 +75,36 @@ def _limit_command_axis(ax, achieved, commanded, limits, show_limits):
     return clipped
 
 
+def draw_input_panel(ax, logs, names, spec, show_limits=False, compact=False):
+    """One input panel (f)-(h): each controller's command (dashed) and achieved value (solid).
+    Commands far beyond the achieved range are clipped, and the panel says so. `compact` draws
+    thinner lines with the first controller on top, for the denser experiment figures."""
+    col, panel, unit, scale = spec
+    order = list(enumerate(names))
+    for i, name in (reversed(order) if compact else order):
+        _, colour = controller_style(name, i)
+        log = logs[name]
+        ax.plot(log["t"], log[col + "_cmd"] * scale, color=colour, linestyle="--",
+                linewidth=0.7 if compact else 1.0, alpha=0.7 if compact else 0.9)
+        ax.plot(log["t"], log[col] * scale, color=colour, linewidth=1.2 if compact else 1.3)
+    achieved = np.concatenate([logs[n][col] for n in names]) * scale
+    commanded = np.concatenate([logs[n][col + "_cmd"] for n in names]) * scale
+    if _limit_command_axis(ax, achieved, commanded, PAPER_LIMITS[col], show_limits):
+        text = "commands beyond\nthe axis clipped" if compact else "commands beyond the axis clipped"
+        ax.text(0.99, 0.97, text, transform=ax.transAxes, ha="right", va="top", fontsize=7 if compact else 8,
+                color="dimgrey", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0 if compact else 1.5))
+    if show_limits:
+        for bound in PAPER_LIMITS[col]:
+            ax.axhline(bound, color="grey", linewidth=0.8, linestyle=":")
+    if compact:
+        ax.set_title(panel, fontsize=10)
+    else:
+        ax.set_title(panel)
+    ax.set_ylabel(unit)
+    ax.set_xlabel("t [s]")
+    ax.grid(True, alpha=0.4)
+
+
 def plot_trajectory(runs, out_path, title=None, show_limits=False):
     """Draws one figure for one trajectory.
 
@@ -117,24 +147,8 @@ def plot_trajectory(runs, out_path, title=None, show_limits=False):
         ax.grid(True, alpha=0.4)
 
     # (f)-(h) inputs, commanded dashed and achieved solid.
-    for ax, (col, panel, unit, scale) in zip(in_axes, INPUT_PANELS):
-        for i, name in enumerate(names):
-            _, colour = controller_style(name, i)
-            log = logs[name]
-            ax.plot(log["t"], log[col + "_cmd"] * scale, color=colour, linestyle="--", linewidth=1.0, alpha=0.9)
-            ax.plot(log["t"], log[col] * scale, color=colour, linewidth=1.3)
-        achieved = np.concatenate([logs[n][col] for n in names]) * scale
-        commanded = np.concatenate([logs[n][col + "_cmd"] for n in names]) * scale
-        if _limit_command_axis(ax, achieved, commanded, PAPER_LIMITS[col], show_limits):
-            ax.text(0.99, 0.97, "commands beyond the axis clipped", transform=ax.transAxes, ha="right", va="top",
-                    fontsize=8, color="dimgrey", bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.5))
-        if show_limits:
-            for bound in PAPER_LIMITS[col]:
-                ax.axhline(bound, color="grey", linewidth=0.8, linestyle=":")
-        ax.set_title(panel)
-        ax.set_ylabel(unit)
-        ax.set_xlabel("t [s]")
-        ax.grid(True, alpha=0.4)
+    for ax, spec in zip(in_axes, INPUT_PANELS):
+        draw_input_panel(ax, logs, names, spec, show_limits)
     for ax in err_axes[2:]:
         ax.set_xlabel("t [s]")
 
