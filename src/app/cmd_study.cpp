@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack study STUDY --out DIR [--threads N] [--seed S] [--no-plots] [--quiet] [--max-log-size BYTES]
-// Runs a study (config/studies/*.yaml, or a shipped one by name): every trajectory with every
-// controller. Writes DIR/<trajectory>/<controller>/log.csv, DIR/rms.json, DIR/table.md,
-// DIR/run.json and, unless --no-plots, one figure per trajectory (scripts/plot_study.py) as
-// DIR/<trajectory>.png. On a terminal a progress line counts the runs.
+// Runs a study file of any kind (config/studies/*.yaml, or a shipped one by name), read and run
+// by simulation/study_file.h: every trajectory with every controller. Writes
+// DIR/<trajectory>/<controller>/log.csv (.../trial_<k>/log.csv for an experiment study),
+// DIR/rms.json (DIR/budget.json for an error budget), DIR/table.md, DIR/run.json and, unless
+// --no-plots, the figures (scripts/plot_study.py, plot_experiment.py or plot_budget.py). On a
+// terminal a progress line counts the runs or trials.
 // Exit codes: 0 done; 1 a run turned non-finite, a log could not be written or plotting failed;
 // 2 bad input (a study whose logs would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM.
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "cli_support.h"
 #include "command_registry.h"
@@ -21,9 +24,7 @@
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
-#include "glidetrack/simulation/error_budget.h"
-#include "glidetrack/simulation/experiment.h"
-#include "glidetrack/simulation/study.h"
+#include "glidetrack/simulation/study_file.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -41,50 +42,34 @@ struct StudyOptions {
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
 };
 
-// Refuses a study whose logs cannot fit before anything runs: `runs` logs of one row per
-// control step each.
-void require_study_logs_fit(const ConfigNode& root, const SimulationSettings& sim, double runs, std::size_t columns,
-                            std::uint64_t limit) {
-  const double rows = static_cast<double>(control_periods(sim) + 1);
-  const double estimate = runs * rows * static_cast<double>(CsvLog::max_row_bytes(columns));
+// Refuses a study whose logs cannot fit before anything runs: each log holds one row per
+// control step.
+void require_study_logs_fit(const ConfigNode& root, const StudyFile& study, std::uint64_t limit) {
+  const StudyFile::Logs logs = study.logs();
+  if (logs.count == 0.0) return;
+  const double rows = static_cast<double>(control_periods(study.sim()) + 1);
+  const double estimate = logs.count * rows * static_cast<double>(CsvLog::max_row_bytes(logs.columns));
   if (estimate > static_cast<double>(limit))
     require_log_fits(estimate, limit, root.at("duration"),
-                     std::to_string(static_cast<long>(runs)) + " logs of " + std::to_string(static_cast<long>(rows)) +
-                         " rows of " + std::to_string(columns) + " columns");
+                     std::to_string(static_cast<long>(logs.count)) + " logs of " +
+                         std::to_string(static_cast<long>(rows)) + " rows of " + std::to_string(logs.columns) +
+                         " columns");
 }
 
 int run_study_command(StudyOptions opt) {
   const auto start = std::chrono::steady_clock::now();
   opt.file = resolve_config(opt.file, "studies", "study");
   const ConfigNode root = ConfigNode::load_file(opt.file);
-  const std::string kind = root.get_choice("kind", {"simulation", "experiment", "error_budget"});
+  StudyFile study = read_study_file(root);
   const int threads = thread_count(opt.threads);
-  const bool seeded = opt.seed_option->count() > 0;
-  if (seeded && kind == "simulation")
-    throw CLI::ValidationError("--seed", "a simulation study draws no random numbers; --seed applies to experiment studies");
-  std::unique_ptr<SimulationStudy> sim_study;
-  std::unique_ptr<ExperimentStudy> exp_study;
-  std::unique_ptr<ErrorBudget> budget;
-  std::optional<std::uint64_t> seed;
-  if (kind == "simulation") {
-    sim_study = std::make_unique<SimulationStudy>(read_simulation_study(root));
-    require_study_logs_fit(root, sim_study->run.sim,
-                           static_cast<double>(sim_study->trajectories.size() * sim_study->controllers.size()),
-                           tracking_log_columns().size(), opt.max_log_bytes);
-  } else if (kind == "error_budget") {
-    // An error budget writes its tables, not per-trial logs.
-    budget = std::make_unique<ErrorBudget>(read_error_budget(root));
-    if (seeded) budget->experiment.seed = opt.seed;
-    seed = budget->experiment.seed;
-  } else {
-    exp_study = std::make_unique<ExperimentStudy>(read_experiment_study(root));
-    if (seeded) exp_study->seed = opt.seed;
-    seed = exp_study->seed;
-    require_study_logs_fit(root, exp_study->settings.sim,
-                           static_cast<double>(exp_study->trajectories.size() * exp_study->controllers.size()) *
-                               exp_study->trials,
-                           experiment_log_columns().size(), opt.max_log_bytes);
+  if (opt.seed_option->count() > 0) {
+    try {
+      study.set_seed(opt.seed);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--seed", e.what());
+    }
   }
+  require_study_logs_fit(root, study, opt.max_log_bytes);
   const std::filesystem::path out = prepare_output_dir(opt.out);
 
   RunInfo info;
@@ -92,9 +77,9 @@ int run_study_command(StudyOptions opt) {
   info.arguments = command_line();
   info.scenario = opt.file;
   info.scenario_sha256 = sha256_file_hex(opt.file);
-  info.extra["kind"] = kind;
+  info.extra["kind"] = study.kind();
   info.extra["threads"] = threads;
-  if (seed) info.extra["seed"] = *seed;
+  if (const std::optional<std::uint64_t> seed = study.seed()) info.extra["seed"] = *seed;
   auto finish = [&](int code) {
     info.input_files = recorded_input_files();  // the files read since info was made too
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -107,90 +92,35 @@ int run_study_command(StudyOptions opt) {
     return code;
   };
 
-  std::string table, script;
-  std::size_t n_runs = 0;
-  bool all_completed = true;
   // Each run's length, and the study's: the logged samples of all runs, and the latest time
   // any of them reached.
   Json run_results = Json::array();
   long control_steps = 0;
   double t_end = 0.0;
-  IntegratorKind integrator = IntegratorKind::kRk4;
+  StudyReport report;
   try {
-    if (sim_study) {
-      const SimulationStudy& study = *sim_study;
-      ProgressLine progress("study", "runs", study.trajectories.size() * study.controllers.size(), opt.quiet);
-      const std::vector<StudyRun> runs = run_study(study, opt.out, threads, [&] { progress.tick(); });
-      progress.finish();
-      write_json_file(out / "rms.json", rms_json(runs));
-      table = table_markdown(study, runs);
-      for (const StudyRun& r : runs) {
-        const bool completed = r.result.run.reason == StopReason::kCompleted;
-        if (!completed) {
-          all_completed = false;
-          std::cerr << "warning: " << r.trajectory << "/" << r.controller << ": " << r.result.run.message << "\n";
-        }
-        Json run = {{"trajectory", r.trajectory},
-                    {"controller", r.controller},
-                    {"stop_reason", completed ? "completed" : "non_finite"},
-                    {"control_steps", r.result.run.control_steps},
-                    {"t_end", r.result.run.t_end}};
-        if (!r.log_path.empty()) run["log"] = std::filesystem::path(r.log_path).lexically_relative(out).generic_string();
-        run_results.push_back(std::move(run));
-        control_steps += r.result.run.control_steps;
-        t_end = std::max(t_end, r.result.run.t_end);
-      }
-      n_runs = runs.size();
-      integrator = study.run.sim.integrator;
-      script = "plot_study.py";
-    } else if (budget) {
-      const ErrorBudgetResult result = run_error_budget(*budget, threads);
-      write_json_file(out / "budget.json", error_budget_json(*budget, result));
-      table = error_budget_markdown(*budget, result);
-      for (const auto& row : result.cells)
-        for (const auto& traj : row)
-          for (const BudgetCell& cell : traj) {
-            n_runs += cell.trials.size();
-            for (const TrialMetrics& t : cell.trials) all_completed = all_completed && t.completed;
-          }
-      integrator = budget->experiment.settings.sim.integrator;
-      script = "plot_budget.py";
-    } else {
-      const ExperimentStudy& study = *exp_study;
-      ProgressLine progress("study", "trials",
-                            study.trajectories.size() * study.controllers.size() * static_cast<std::size_t>(study.trials),
-                            opt.quiet);
-      const std::vector<ExperimentRun> runs = run_experiment_study(study, opt.out, threads, [&] { progress.tick(); });
-      progress.finish();
-      write_json_file(out / "rms.json", experiment_rms_json(runs));
-      table = experiment_table_markdown(study, runs);
-      const double period = study.settings.sim.control_period;
-      for (const ExperimentRun& r : runs) {
-        for (std::size_t k = 0; k < r.trials.size(); ++k) {
-          const TrialMetrics& trial = r.trials[k];
-          if (!trial.completed) {
-            all_completed = false;
-            std::cerr << "warning: " << r.trajectory << "/" << r.controller << " trial " << k << ": " << trial.message
-                      << "\n";
-          }
-          // A trial logs one sample per control cycle, at t = 0, T_c, 2 T_c, ...
-          const long samples = trial.truth.samples;
-          const double trial_end = samples > 0 ? static_cast<double>(samples - 1) * period : 0.0;
-          run_results.push_back({{"trajectory", r.trajectory},
-                                 {"controller", r.controller},
-                                 {"trial", k},
-                                 {"stop_reason", trial.completed ? "completed" : "non_finite"},
-                                 {"control_steps", samples},
-                                 {"t_end", trial_end}});
-          control_steps += samples;
-          t_end = std::max(t_end, trial_end);
-        }
-        n_runs += r.trials.size();
-      }
-      integrator = study.settings.sim.integrator;
-      script = "plot_experiment.py";
+    // An error budget reports no progress: its jobs are the cells of its tables.
+    std::optional<ProgressLine> progress;
+    if (study.jobs() > 0) progress.emplace("study", study.job_unit(), study.jobs(), opt.quiet);
+    report = run_study_file(study, opt.out, threads, [&] {
+      if (progress) progress->tick();
+    });
+    if (progress) progress->finish();
+    for (const StudyRunRecord& r : report.runs) {
+      if (!r.completed)
+        std::cerr << "warning: " << r.trajectory << "/" << r.controller
+                  << (r.trial >= 0 ? " trial " + std::to_string(r.trial) : std::string()) << ": " << r.message << "\n";
+      Json run = {{"trajectory", r.trajectory}, {"controller", r.controller}};
+      if (r.trial >= 0) run["trial"] = r.trial;
+      run["stop_reason"] = r.completed ? "completed" : "non_finite";
+      run["control_steps"] = r.control_steps;
+      run["t_end"] = r.t_end;
+      if (!r.log_path.empty()) run["log"] = std::filesystem::path(r.log_path).lexically_relative(out).generic_string();
+      run_results.push_back(std::move(run));
+      control_steps += r.control_steps;
+      t_end = std::max(t_end, r.t_end);
     }
-    write_text_file((out / "table.md").string(), table);
+    write_study_report(report, opt.out);
   } catch (const Interrupted& e) {
     // Every log written so far ends on a complete row; the tables need every run.
     info.stop_reason = "interrupted";
@@ -204,24 +134,30 @@ int run_study_command(StudyOptions opt) {
     return finish(kExitFailure);
   }
   const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!opt.quiet) std::cout << table << "\n";
+
+  if (!opt.quiet) std::cout << report.table << "\n";
 
   int plot_status = 0;
   if (!opt.no_plots) {
+    const std::string kind = study.kind();
+    const std::string script = kind == "simulation"   ? "plot_study.py"
+                               : kind == "experiment" ? "plot_experiment.py"
+                                                      : "plot_budget.py";
     plot_status = run_plot_script(script, opt.out, opt.quiet);
   }
 
-  info.integrator = integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
-  info.stop_reason = all_completed ? "completed" : "non_finite";
+  info.integrator = study.sim().integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
+  info.stop_reason = report.all_completed ? "completed" : "non_finite";
   info.control_steps = control_steps;
   info.t_end = t_end;
-  info.extra["runs"] = n_runs;
+  info.extra["runs"] = report.run_count;
   info.extra["simulation_wall_time_s"] = sim_wall;
   info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
   info.extra["run_results"] = std::move(run_results);
-  const int code = finish(!all_completed || plot_status != 0 ? kExitFailure : kExitOk);
+  const int code = finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk);
   if (!opt.quiet)
-    std::cout << "study written to " << opt.out << " (" << n_runs << " runs, " << sim_wall << " s simulation)\n";
+    std::cout << "study written to " << opt.out << " (" << report.run_count << " runs, " << sim_wall
+              << " s simulation)\n";
   return code;
 }
 
