@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Runs: open-loop scenarios (simulate), closed-loop tracking (run_tracking) and the simulation
-// study (study, load_study). Logs come back as {CSV column name: numpy array}, the same numbers
-// the CLI writes to log.csv.
-#include <filesystem>
+// Runs: open-loop scenarios (simulate), closed-loop tracking (run_tracking), study files of
+// every kind (study) and a simulation study read for its parts (load_study). Logs come back as
+// {CSV column name: numpy array}, the same numbers the CLI writes to log.csv.
+#include <cstdint>
+#include <optional>
 
 #include "bindings.h"
 #include "glidetrack/io/csv_log.h"
@@ -11,6 +12,7 @@
 #include "glidetrack/simulation/input_schedule.h"
 #include "glidetrack/simulation/simulation.h"
 #include "glidetrack/simulation/study.h"
+#include "glidetrack/simulation/study_file.h"
 #include "glidetrack/simulation/tracking.h"
 
 namespace glidetrack::python {
@@ -80,21 +82,18 @@ std::shared_ptr<Study> load_study(const std::string& path) {
   return s;
 }
 
-// Runs every (trajectory, controller) pair and returns rms.json as Python objects; with `out`,
-// writes the logs, rms.json and table.md there.
-py::object run_and_report(const Study& s, const std::string& out, int threads) {
-  std::vector<StudyRun> runs;
+// Runs every run of a study file and returns its results document (rms.json, or budget.json
+// for an error budget) as Python objects; with `out`, writes the logs, the document and
+// table.md there.
+py::object run_and_report(const StudyFile& study, const std::string& out, int threads) {
+  StudyReport report;
   {
     // The runs are C++ only (presets and file references), so other Python threads may run meanwhile.
     py::gil_scoped_release release;
-    runs = run_study(s.spec, out, threads);
+    report = run_study_file(study, out, threads);
+    if (!out.empty()) write_study_report(report, out);
   }
-  const Json doc = rms_json(runs);
-  if (!out.empty()) {
-    write_json_file(std::filesystem::path(out) / "rms.json", doc);
-    write_text_file((std::filesystem::path(out) / "table.md").string(), table_markdown(s.spec, runs));
-  }
-  return to_python(doc);
+  return to_python(report.results);
 }
 
 }  // namespace
@@ -249,21 +248,30 @@ void bind_simulation(py::module_& m) {
           py::arg("name"), py::keep_alive<0, 1>(), "A fresh instance of one of the study's controllers.")
       .def(
           "run_all",
-          &run_and_report,
+          [](const Study& s, const std::string& out, int threads) { return run_and_report(StudyFile{s.spec}, out, threads); },
           py::arg("out") = "", py::arg("threads") = 0,
           "Runs every (trajectory, controller) pair; returns what rms.json holds. With `out`, writes the logs, "
           "rms.json and table.md there as `glidetrack study --no-plots` does.");
   m.def("load_study", &load_study, py::arg("path"),
         "Reads a simulation study file, or a shipped one by name (e.g. 'paper_simulation').");
+  m.def("study_kinds", &study_kinds, "The kinds a study file may name (kind:), each of which study() runs.");
   m.def(
       "study",
-      [](const std::string& path, const std::string& out, int threads) {
-        return run_and_report(*load_study(path), out, threads);
+      [](const std::string& path, const std::string& out, int threads, std::optional<std::uint64_t> seed) {
+        StudyFile study = read_study_file(ConfigNode::load_file(resolve_config(path, "studies")));
+        if (seed) study.set_seed(*seed);
+        return run_and_report(study, out, threads);
       },
-      py::arg("path"), py::arg("out") = "", py::arg("threads") = 0,
-      "Runs a simulation study (a file, or a shipped name such as 'paper_simulation') and returns what its "
-      "rms.json holds: {trajectory: {controller: {e_z, e_rho, e_theta, xi, final_e_rho, max_e_rho, completed, "
-      "euler_limit_samples}}}. threads 0: every core; the numbers do not depend on it.");
+      py::arg("path"), py::arg("out") = "", py::arg("threads") = 0, py::arg("seed") = py::none(),
+      "Runs a study file of any kind (a file, or a shipped name such as 'paper_simulation', 'paper_experiment' "
+      "or 'experiment_error_budget') as `glidetrack study` does, and returns what the CLI writes to its results "
+      "file: rms.json for a simulation study {trajectory: {controller: {e_z, e_rho, e_theta, xi, final_e_rho, "
+      "max_e_rho, completed, euler_limit_samples}}} and for an experiment study {trajectory: {controller: "
+      "{e_z: {mean, std}, ..., trials, completed, euler_limit_trials}}}; budget.json for an error budget {name, "
+      "trials, controllers, trajectories, rows: [{name, feedback, compare_to, results}]}. With `out`, writes the "
+      "logs, that file and table.md there as `glidetrack study --no-plots` does. threads 0: every core; the "
+      "numbers do not depend on it. seed replaces the trials' seed of an experiment study or error budget "
+      "(`--seed`); ValueError for a simulation study, which draws no random numbers.");
 }
 
 }  // namespace glidetrack::python
