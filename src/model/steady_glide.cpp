@@ -250,6 +250,53 @@ SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double
   return result;
 }
 
+double steady_glide_alpha(const HydroCoefficients& c, double glide_angle, double alpha_max) {
+  // D cos(gamma) + L sin(gamma) = 0 with D, L of Eq. (4) at delta = 0: a quadratic in alpha.
+  const double cg = std::cos(glide_angle), sg = std::sin(glide_angle);
+  const double qa = c.C_D_alpha * cg, qb = c.C_L_alpha * sg, qc = c.C_D0 * cg + c.C_L0 * sg;
+  double roots[2];
+  int n = 0;
+  if (qa == 0.0) {
+    if (qb != 0.0) roots[n++] = -qc / qb;
+  } else {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc >= 0.0) {
+      // Stable form of the two roots.
+      const double qq = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+      roots[n++] = qq / qa;
+      if (qq != 0.0) roots[n++] = qc / qq;
+    }
+  }
+  double alpha = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < n; ++i) {
+    const double a = roots[i];
+    if (std::abs(a) <= alpha_max && std::abs(glide_angle + a) < kHalfPi && !(std::abs(a) >= std::abs(alpha)))
+      alpha = a;
+  }
+  return alpha;
+}
+
+double shallowest_glide_angle(const HydroCoefficients& c, double alpha_max) {
+  // |gamma| below which no alpha in range balances drag and lift, for a descending glide
+  // (gamma < 0; the ascending case mirrors it for C_L0 = 0). Near the vertical the root can
+  // leave the domain |gamma + alpha| < pi/2, so a coarse scan from the steep side finds a glide
+  // that exists, and a bisection then finds the boundary on its shallow side.
+  constexpr int kScan = 64;
+  double hi = -1.0;  // a |gamma| with a root
+  for (int i = 1; i < kScan && hi < 0.0; ++i) {
+    const double g = kHalfPi * (1.0 - static_cast<double>(i) / kScan);
+    if (std::isfinite(steady_glide_alpha(c, -g, alpha_max))) hi = g;
+  }
+  if (hi < 0.0) return kHalfPi;
+  double lo = 1e-6;
+  if (std::isfinite(steady_glide_alpha(c, -lo, alpha_max))) return lo;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::isfinite(steady_glide_alpha(c, -mid, alpha_max)) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_angle, double V,
                                        const SteadyGlideBounds& bounds) {
   if (const std::string bad = check_bounds(bounds); !bad.empty()) return failure(bad);
@@ -261,26 +308,7 @@ SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_an
   const VehicleParams& p = model.params();
   const HydroCoefficients& c = p.hydro;
 
-  // D cos(gamma) + L sin(gamma) = 0 with D, L of Eq. (4) at delta = 0: a quadratic in alpha.
-  const double cg = std::cos(glide_angle), sg = std::sin(glide_angle);
-  const double qa = c.C_D_alpha * cg, qb = c.C_L_alpha * sg, qc = c.C_D0 * cg + c.C_L0 * sg;
-  std::vector<double> candidates;
-  if (qa == 0.0) {
-    if (qb != 0.0) candidates.push_back(-qc / qb);
-  } else {
-    const double disc = qb * qb - 4.0 * qa * qc;
-    if (disc >= 0.0) {
-      // Stable form of the two roots.
-      const double qq = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
-      candidates.push_back(qq / qa);
-      if (qq != 0.0) candidates.push_back(qc / qq);
-    }
-  }
-  double alpha = std::numeric_limits<double>::quiet_NaN();
-  for (const double a : candidates)
-    if (std::abs(a) <= bounds.alpha_max && std::abs(glide_angle + a) < kHalfPi &&
-        !(std::abs(a) >= std::abs(alpha)))
-      alpha = a;
+  const double alpha = steady_glide_alpha(c, glide_angle, bounds.alpha_max);
   if (!std::isfinite(alpha))
     return failure(fmt("no angle of attack with |alpha| <= %.4g rad gives the glide angle %.6g rad "
                        "(tan(gamma) = -D/L has no root in range)",

@@ -262,3 +262,39 @@ TEST(SteadyGlide, TopHeavyGlidesAreFlaggedUnstable) {
   EXPECT_LT(r.glide->residual, 1e-15);
   EXPECT_FALSE(r.glide->stable);
 }
+
+TEST(SteadyGlide, GlideAlphaBalancesDragAndLift) {
+  const HydroCoefficients c = miniglider_params().hydro;
+  for (double gamma : {-1.3, -1.0, -0.8, -0.65, 0.7, 1.0}) {
+    // Given a glide angle steeper than the shallowest
+    // When the angle of attack of its steady glide is solved
+    const double a = steady_glide_alpha(c, gamma, 0.6);
+    ASSERT_TRUE(std::isfinite(a)) << gamma;
+    // Then drag and lift of Eq. (4) (delta = 0, per unit dynamic pressure) balance along gamma
+    const double D = c.C_D0 + c.C_D_alpha * a * a, L = c.C_L0 + c.C_L_alpha * a;
+    EXPECT_NEAR(D * std::cos(gamma) + L * std::sin(gamma), 0.0, 1e-14) << gamma;
+    // and away from the vertical, where C_L0 alone nearly holds the glide, a descending glide
+    // flies nose-up of its path and an ascending one nose-down
+    if (std::abs(gamma) <= 1.0) {
+      EXPECT_GT(a * -gamma, 0.0) << gamma;
+    }
+  }
+  // And steeper glides need less incidence
+  EXPECT_LT(steady_glide_alpha(c, -1.2, 0.6), steady_glide_alpha(c, -0.8, 0.6));
+}
+
+TEST(SteadyGlide, ShallowestGlideIsTheBestLiftToDragRatio) {
+  // Given the model's polar, the best lift-to-drag ratio by a fine scan of alpha in range
+  const HydroCoefficients c = miniglider_params().hydro;
+  double best = 0.0;
+  for (int i = 1; i <= 600000; ++i) {
+    const double a = 0.6 * i / 600000.0;
+    best = std::max(best, (c.C_L0 + c.C_L_alpha * a) / (c.C_D0 + c.C_D_alpha * a * a));
+  }
+  // When the shallowest glide is solved
+  const double g = shallowest_glide_angle(c, 0.6);
+  // Then tan|gamma_min| = D/L at the best ratio, and no shallower glide exists
+  EXPECT_NEAR(std::tan(g), 1.0 / best, 1e-6);
+  EXPECT_TRUE(std::isfinite(steady_glide_alpha(c, -(g + 1e-6), 0.6)));
+  EXPECT_FALSE(std::isfinite(steady_glide_alpha(c, -(g - 1e-6), 0.6)));
+}

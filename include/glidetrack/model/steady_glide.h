@@ -83,6 +83,15 @@ SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double
 SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_angle, double V,
                                        const SteadyGlideBounds& bounds = {});
 
+/// Angle of attack [rad] of the steady glide at glide angle `glide_angle` [rad], delta = 0: the
+/// root of D cos(gamma) + L sin(gamma) = 0 with the smallest |alpha| <= alpha_max, or NaN if none.
+/// It depends on the hydrodynamic coefficients only; allocation-free, for use in a control loop.
+double steady_glide_alpha(const HydroCoefficients& c, double glide_angle, double alpha_max);
+
+/// The shallowest descending glide angle magnitude [rad] that some |alpha| <= alpha_max can hold:
+/// the glide at the best lift-to-drag ratio.
+double shallowest_glide_angle(const HydroCoefficients& c, double alpha_max);
+
 /// Empty if the glide's inputs lie within the ranges of `limits`, else a message naming the
 /// first input out of range with its value and range.
 std::string check_within_limits(const SteadyGlide& glide, const ActuatorLimits& limits);
