@@ -64,6 +64,20 @@ void BM_ProposedUpdate_FullTurnRate(benchmark::State& st) {
 }
 BENCHMARK(BM_ProposedUpdate_FullTurnRate);
 
+// The recommended design: the turn-rate law plus glide-path scheduling and the integrators.
+void BM_RecommendedUpdate(benchmark::State& st) {
+  const GliderModel model(miniglider_params());
+  BacksteppingConfig k = proposed_config(BacksteppingLaw::kFull, YawChannel::kTurnRate);
+  k.glide_path.k_t = 2.0;
+  k.glide_path.k_i = 0.01;
+  k.glide_path.max_ratio = 0.4;
+  k.glide_path.fold_margin = 0.5;
+  k.integral.cross_track = 0.01;
+  BacksteppingController c(model, k);
+  run_update(st, c);
+}
+BENCHMARK(BM_RecommendedUpdate);
+
 void BM_LateralResponse(benchmark::State& st) {
   const GliderModel model(miniglider_params());
   const State s = gliding_state();

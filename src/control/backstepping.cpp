@@ -3,7 +3,9 @@
 
 #include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/model/steady_glide.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,12 +31,43 @@ void validate(const BacksteppingConfig& c) {
     throw std::invalid_argument(
         "turn-rate yaw gains need k_psi > 0, heading_distance > 0, tail_budget in (0, 1], v_min > 0, "
         "lookahead >= 0, tail_filter >= 0");
+  const IntegralGains& ig = c.integral;
+  if (!(std::isfinite(ig.depth) && ig.depth >= 0.0 && std::isfinite(ig.cross_track) && ig.cross_track >= 0.0 &&
+        std::isfinite(ig.depth_max) && ig.depth_max > 0.0 && std::isfinite(ig.cross_max) && ig.cross_max > 0.0 &&
+        std::isfinite(ig.v_min) && ig.v_min > 0.0))
+    throw std::invalid_argument(
+        "integral gains need depth, cross_track >= 0, depth_max > 0, cross_max > 0, v_min > 0");
+  const GlidePathGains& gp = c.glide_path;
+  if (!(std::isfinite(gp.k_t) && gp.k_t >= 0.0 && std::isfinite(gp.k_i) && gp.k_i >= 0.0 && gp.max_ratio > 0.0 &&
+        gp.max_ratio < 1.0 && std::isfinite(gp.fold_margin) && gp.fold_margin >= 0.0))
+    throw std::invalid_argument("glide-path gains need k_t, k_i >= 0, max_ratio in (0, 1), fold_margin >= 0");
+  if (!(ig.depth < g.k1 * g.k_z))
+    throw std::invalid_argument("the depth integral gain must be below k1 * k_z, or the depth loop is unstable");
+  if (ig.cross_track > 0.0 && c.yaw != YawChannel::kTurnRate)
+    throw std::invalid_argument("cross-track integral action needs the turn-rate yaw channel");
   validate(c.limits);
 }
+
+namespace {
+
+constexpr double kGlideAlphaMax = 0.6;   // [rad]: the steady-glide solver's default search range
+constexpr double kRefSpeedFloor = 1e-3;  // [m/s]: below this the reference has no horizontal direction
+
+// Unit horizontal direction of the reference and its rate (zero where the reference has no
+// horizontal motion).
+void track_direction(const ReferenceSample& ref, Eigen::Vector2d& t_hat, Eigen::Vector2d& t_hat_dot) {
+  const Eigen::Vector2d v_d = ref.P_dot.head<2>(), a_d = ref.P_ddot.head<2>();
+  const double n = std::sqrt(v_d.squaredNorm() + kRefSpeedFloor * kRefSpeedFloor);
+  t_hat = v_d / n;
+  t_hat_dot = (a_d - t_hat * t_hat.dot(a_d)) / n;
+}
+
+}  // namespace
 
 BacksteppingController::BacksteppingController(const GliderModel& model, BacksteppingConfig config)
     : model_(model), config_(std::move(config)) {
   validate(config_);
+  gamma_min_ = shallowest_glide_angle(model_.params().hydro, kGlideAlphaMax);
 }
 
 void BacksteppingController::reset() {
@@ -43,6 +76,7 @@ void BacksteppingController::reset() {
   G_ = 0.0;
   tail_ready_ = false;
   tail_f_ = 0.0;
+  integral_ = IntegralState{};
   last_ = ErrorDynamics{};
 }
 
@@ -140,20 +174,20 @@ double BacksteppingController::turn_rate_delta(const Vector12& x, const Referenc
   // Heading error and the rate of the direction aimed at: P_d itself (e_psi of Eq. 6) or the
   // point `lookahead` ahead of it along the reference's horizontal direction, so that a robot
   // slightly ahead of P_d keeps its course and lets the glide path (xi) take up the lead,
-  // instead of turning round for a point behind it.
+  // instead of turning round for a point behind it; shifted across the track by the
+  // cross-track integrator, if any.
   const double cth = std::cos(x[kTheta]);
   const double psi_dot = (std::sin(x[kPhi]) * x[kW2] + std::cos(x[kPhi]) * x[kW3]) / cth;
   double e_psi = ed.e_a[1];
   double eta_dot = ed.zeta[1] + psi_dot;
-  if (g.lookahead > 0.0) {
-    constexpr double v_eps = 1e-3;  // [m/s]: below this the reference has no horizontal direction
-    const Eigen::Vector2d v_d = ref.P_dot.head<2>(), a_d = ref.P_ddot.head<2>();
-    const double n = std::sqrt(v_d.squaredNorm() + v_eps * v_eps);
-    const Eigen::Vector2d t_hat = v_d / n;
-    const Eigen::Vector2d t_hat_dot = (a_d - t_hat * t_hat.dot(a_d)) / n;
+  const double sigma_n = integral_.sigma_n;
+  if (g.lookahead > 0.0 || sigma_n != 0.0) {
+    Eigen::Vector2d t_hat, t_hat_dot;
+    track_direction(ref, t_hat, t_hat_dot);
+    const Eigen::Vector2d n_hat(-t_hat[1], t_hat[0]), n_hat_dot(-t_hat_dot[1], t_hat_dot[0]);
     const Eigen::Vector2d p_dot = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1)).head<2>();
-    const Eigen::Vector2d e = ref.P.head<2>() + g.lookahead * t_hat - x.head<2>();
-    const Eigen::Vector2d e_dot = v_d + g.lookahead * t_hat_dot - p_dot;
+    const Eigen::Vector2d e = ref.P.head<2>() + g.lookahead * t_hat + sigma_n * n_hat - x.head<2>();
+    const Eigen::Vector2d e_dot = ref.P_dot.head<2>() + g.lookahead * t_hat_dot + sigma_n * n_hat_dot - p_dot;
     const double r2 = e.squaredNorm();
     if (r2 > config_.errors.eps0 * config_.errors.eps0) {
       e_psi = wrap_angle(std::atan2(e[1], e[0]) - x[kPsi]);
@@ -179,13 +213,18 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
   ErrorDynamicsOptions options;
   options.assume_level = simplified;
   options.drop_eta_ddot = simplified;
-  last_ = error_dynamics(model_, x.x, ref, config_.errors, options);
+  const IntegralGains& ig = config_.integral;
+  // Glide-path scheduling shifts the pitch reference (held constant over the differentiation:
+  // it moves with the along-track error, which is slow; docs/control.md).
+  ReferenceSample r = ref;
+  if (config_.glide_path.active()) r.P[3] += glide_path_offset(x.x, ref);
+  last_ = error_dynamics(model_, x.x, r, config_.errors, options);
   const ErrorDynamics& ed = last_;
   const BacksteppingGains& k = config_.gains;
   const auto& F = ed.F;
 
-  // Gamma_i of Eq. (11): the wanted zeta_dot minus the drift.
-  const Eigen::Vector3d Gamma(-ed.f5[0] - k.k1 * ed.zeta[0] - k.k_z * ed.e_a[0],
+  // Gamma_i of Eq. (11): the wanted zeta_dot minus the drift (and the depth integrator).
+  const Eigen::Vector3d Gamma(-ed.f5[0] - k.k1 * ed.zeta[0] - k.k_z * ed.e_a[0] - ig.depth * integral_.sigma_z,
                               -ed.f5[1] - k.k2 * ed.zeta[1] - k.k_psi * ed.e_a[1],
                               -ed.f5[2] - k.k3 * ed.zeta[2] - k.k_xi * ed.e_a[2]);
 
@@ -193,7 +232,7 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
   if (config_.yaw == YawChannel::kSideslip) {
     delta_cmd = sideslip_delta(x.x, ed, ctx);
   } else if (config_.yaw == YawChannel::kTurnRate) {
-    delta_cmd = turn_rate_delta(x.x, ref, ed, ctx);
+    delta_cmd = turn_rate_delta(x.x, r, ed, ctx);
   } else if (simplified) {
     delta_cmd = Gamma[1] / F(1, 2);  // Eq. (19)
   } else {
@@ -212,13 +251,71 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
     const double m0_eff = channel_step(lim.m0, ctx.achieved.m0, m0_cmd, ctx.period);
     rp1_cmd = (Gamma[2] - F(2, 0) * m0_eff - F(2, 2) * delta_eff - F(2, 3) * delta_eff * delta_eff) / F(2, 1);
   }
-  // A state far outside the law's domain can leave a filter non-finite; it starts afresh
-  // rather than poisoning every later command.
+  const Input cmd = bounded_command({m0_cmd, rp1_cmd, delta_cmd}, ctx.achieved, lim);
+  if (ig.active() || config_.glide_path.k_i > 0.0) advance_integrators(x.x, ref, ed, cmd, ctx);
+  // A state far outside the law's domain can leave a filter or an integrator non-finite; it
+  // starts afresh rather than poisoning every later command.
   if (!(std::isfinite(r_c_) && std::isfinite(v_c_) && std::isfinite(G_) && std::isfinite(tail_f_))) {
     filters_ready_ = tail_ready_ = false;
     r_c_ = v_c_ = G_ = tail_f_ = 0.0;
   }
-  return bounded_command({m0_cmd, rp1_cmd, delta_cmd}, ctx.achieved, lim);
+  if (!(std::isfinite(integral_.sigma_z) && std::isfinite(integral_.sigma_n) && std::isfinite(integral_.sigma_t) &&
+        std::isfinite(integral_.pitch_offset)))
+    integral_ = IntegralState{};
+  return cmd;
+}
+
+double BacksteppingController::glide_path_offset(const Vector12& x, const ReferenceSample& ref) {
+  const GlidePathGains& gp = config_.glide_path;
+  const double u_ref = ref.P_dot.head<2>().norm();
+  const double w_ref = ref.P_dot[2];  // sink rate [m/s], > 0 descending
+  integral_.pitch_offset = 0.0;
+  if (!(u_ref > kRefSpeedFloor && std::isfinite(w_ref))) return 0.0;
+  Eigen::Vector2d t_hat, t_hat_dot;
+  track_direction(ref, t_hat, t_hat_dot);
+  const double e_t = (ref.P.head<2>() - x.head<2>()).dot(t_hat);
+  const double ratio = std::clamp(gp.k_t * e_t + integral_.sigma_t, -gp.max_ratio, gp.max_ratio);
+  if (!std::isfinite(ratio)) return 0.0;
+  // Glide angles (< 0 descending) of the reference and of the wanted glide, kept between the
+  // model's shallowest glide (with margin) and 10 degrees off the vertical.
+  constexpr double kSteepest = 1.3962634015954636;  // 80 degrees
+  const double g_lo = std::min(gamma_min_ * (1.0 + gp.fold_margin), 1.2);
+  auto held = [&](double u) {
+    const double g = std::atan2(-w_ref, u);
+    const double m = std::clamp(std::abs(g), g_lo, kSteepest);
+    return g < 0.0 ? -m : m;
+  };
+  const double g_ref = held(u_ref), g_want = held(u_ref * (1.0 + ratio));
+  const HydroCoefficients& c = model_.params().hydro;
+  const double a_ref = steady_glide_alpha(c, g_ref, kGlideAlphaMax);
+  const double a_want = steady_glide_alpha(c, g_want, kGlideAlphaMax);
+  if (!(std::isfinite(a_ref) && std::isfinite(a_want))) return 0.0;
+  integral_.pitch_offset = (g_want + a_want) - (g_ref + a_ref);
+  return integral_.pitch_offset;
+}
+
+void BacksteppingController::advance_integrators(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed,
+                                                 const Input& cmd, const ControlContext& ctx) {
+  const IntegralGains& ig = config_.integral;
+  if (!(x.segment<3>(kV1).norm() >= ig.v_min)) return;  // no glide, no authority: hold
+  const double dt = ctx.period;
+  // Depth: conditional integration, so a saturated pump does not wind the integrator up
+  // (m0 > 0 sinks: more depth wanted asks for a larger m0).
+  const ChannelLimits& m0 = config_.limits.m0;
+  const double e_z = ed.e_a[0];
+  if (ig.depth > 0.0 && !((cmd.m0 >= m0.max && e_z > 0.0) || (cmd.m0 <= m0.min && e_z < 0.0)))
+    integral_.sigma_z = std::clamp(integral_.sigma_z + e_z * dt, -ig.depth_max, ig.depth_max);
+  // Along and across the reference's horizontal direction.
+  Eigen::Vector2d t_hat, t_hat_dot;
+  track_direction(ref, t_hat, t_hat_dot);
+  const Eigen::Vector2d e = ref.P.head<2>() - x.head<2>();
+  const double e_t = e.dot(t_hat);
+  const double e_n = e[1] * t_hat[0] - e[0] * t_hat[1];
+  const GlidePathGains& gp = config_.glide_path;
+  if (gp.k_i > 0.0)
+    integral_.sigma_t = std::clamp(integral_.sigma_t + gp.k_i * e_t * dt, -gp.max_ratio, gp.max_ratio);
+  if (ig.cross_track > 0.0)
+    integral_.sigma_n = std::clamp(integral_.sigma_n + ig.cross_track * e_n * dt, -ig.cross_max, ig.cross_max);
 }
 
 }  // namespace glidetrack

@@ -97,7 +97,8 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
     node.finish();
     return spec;
   }
-  node.allow_keys({"type", "law", "yaw", "c", "gains", "sideslip", "turn_rate", "regularisation"});
+  node.allow_keys({"type", "law", "yaw", "c", "gains", "sideslip", "turn_rate", "integral", "glide_path",
+                   "regularisation"});
   spec.type = ControllerSpec::Type::kBackstepping;
   BacksteppingConfig& c = spec.backstepping;
   c.name = name;
@@ -129,6 +130,32 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
     r.finish();
   } else if (node.has("turn_rate")) {
     node.at("turn_rate").fail("expected no turn_rate gains with yaw: " + yaw);
+  }
+  if (node.has("integral")) {
+    const ConfigNode n = node.at("integral");
+    n.allow_keys({"depth", "depth_max", "cross_track", "cross_max", "v_min"});
+    IntegralGains& ig = c.integral;
+    ig.depth = n.get_non_negative("depth");
+    ig.depth_max = n.get_positive("depth_max");
+    ig.cross_track = n.get_non_negative("cross_track");
+    ig.cross_max = n.get_positive("cross_max");
+    ig.v_min = n.get_positive("v_min");
+    if (!(ig.depth < c.gains.k1 * c.gains.k_z))
+      n.at("depth").fail("expected a depth integral gain below k1 * k_z = " + std::to_string(c.gains.k1 * c.gains.k_z) +
+                         " (the depth error dynamics are Hurwitz only then)");
+    if (ig.cross_track > 0.0 && c.yaw != YawChannel::kTurnRate)
+      n.at("cross_track").fail("expected cross_track: 0 with yaw: " + yaw + " (it acts through the turn-rate channel)");
+    n.finish();
+  }
+  if (node.has("glide_path")) {
+    const ConfigNode n = node.at("glide_path");
+    n.allow_keys({"k_t", "k_i", "max_ratio", "fold_margin"});
+    GlidePathGains& gp = c.glide_path;
+    gp.k_t = n.get_non_negative("k_t");
+    gp.k_i = n.get_non_negative("k_i");
+    gp.max_ratio = n.get_double("max_ratio", 1e-6, 0.99);
+    gp.fold_margin = n.get_double("fold_margin", 0.0, 10.0);
+    n.finish();
   }
   read_regularisation(node, c.errors);
   c.limits = limits;

@@ -179,14 +179,19 @@ TEST(NoAllocation, ControllerUpdates) {
   simplified.yaw = YawChannel::kFaithful;
   BacksteppingConfig sideslip = full;
   sideslip.yaw = YawChannel::kSideslip;
-  BacksteppingController a(model, full), b(model, simplified), d(model, sideslip);
+  BacksteppingConfig recommended = full;  // glide-path scheduling and every integrator
+  recommended.glide_path.k_t = 2.0;
+  recommended.glide_path.k_i = 0.01;
+  recommended.integral.cross_track = 0.01;
+  recommended.integral.depth = 0.01;
+  BacksteppingController a(model, full), b(model, simplified), d(model, sideslip), r(model, recommended);
   PidController pid(PidConfig{});
   const LinearGlide ref = linear_glide_reference();
   State s;
   s.x = moving_state();
   const ControlContext ctx{Input{0.005, 0.02, 0.1}, 0.01};
   for (Controller* c : {static_cast<Controller*>(&a), static_cast<Controller*>(&b), static_cast<Controller*>(&d),
-                        static_cast<Controller*>(&pid)}) {
+                        static_cast<Controller*>(&r), static_cast<Controller*>(&pid)}) {
     c->compute(s, ref.sample(0.0), 0.0, ctx);  // warm-up
     // When it computes 1000 updates, then nothing is allocated
     const long before = allocations();

@@ -80,6 +80,49 @@ struct TurnRateYawGains {
   double tail_filter = 2.0;
 };
 
+/// Glide-path scheduling of the recommended design (docs/control.md, "Glide-path scheduling"):
+/// a robot behind its reference along the track flies a shallower glide, one ahead a steeper
+/// one, at the reference's sink rate. The glide angle, not the pitch, is what sets the
+/// horizontal speed at a given sink rate, and it does so monotonically; the pitch that holds it
+/// comes from the model's steady-glide angle of attack, and an integrator on the along-track
+/// error takes up what a wrong model or a current gets wrong. k_t = k_i = 0 (the default) is the
+/// paper's law.
+struct GlidePathGains {
+  double k_t = 0.0;        ///< along-track error -> horizontal-speed ratio [1/m], >= 0
+  double k_i = 0.0;        ///< its integral [1/(m s)], >= 0
+  double max_ratio = 0.3;  ///< |u_wanted / u_reference - 1| at most this [1], in (0, 1)
+  /// Glide angles stay this share steeper than the model's shallowest (best lift-to-drag)
+  /// glide, so a plant whose polar is worse than the model's is not asked for one past its own.
+  double fold_margin = 0.3;
+  bool active() const { return k_t > 0.0 || k_i > 0.0; }
+};
+
+/// Integral action of the recommended design (docs/control.md, "Integral action"): slow,
+/// bounded integrators that remove the steady errors a model error or a current leaves in depth
+/// and across the track. All gains 0 (the default) is the paper's law.
+struct IntegralGains {
+  /// Depth: Gamma_1 gains -depth * sigma_z with sigma_z_dot = e_z [1/s^3]; >= 0, and
+  /// depth < k1 * k_z keeps the third-order depth error dynamics Hurwitz.
+  double depth = 0.0;
+  double depth_max = 2.0;  ///< bound on sigma_z [m s], > 0 (projection)
+  /// Across the track: the heading loop aims at a point shifted by sigma_n across the track,
+  /// sigma_n_dot = cross_track * e_n [1/s]; >= 0. It takes up a cross current or a yaw-rate
+  /// model error. Only with the turn-rate yaw channel.
+  double cross_track = 0.0;
+  double cross_max = 1.0;  ///< bound on sigma_n [m], > 0
+  /// The integrators hold below this speed, where the glide has no authority [m/s], > 0.
+  double v_min = 0.005;
+  bool active() const { return depth > 0.0 || cross_track > 0.0; }
+};
+
+/// Integrator states of IntegralGains and GlidePathGains.
+struct IntegralState {
+  double sigma_z = 0.0;       ///< [m s]
+  double sigma_n = 0.0;       ///< aim-point shift across the track [m]
+  double sigma_t = 0.0;       ///< integral part of the horizontal-speed ratio [1]
+  double pitch_offset = 0.0;  ///< last shift of the pitch reference [rad] (for logs and tests)
+};
+
 enum class BacksteppingLaw { kSimplified, kFull };
 enum class YawChannel { kFaithful, kSideslip, kTurnRate };
 
@@ -91,6 +134,8 @@ struct BacksteppingConfig {
   YawChannel yaw = YawChannel::kTurnRate;
   SideslipYawGains sideslip;
   TurnRateYawGains turn_rate;
+  IntegralGains integral;
+  GlidePathGains glide_path;
   ActuatorLimits limits = ActuatorLimits::paper();  ///< known to the law as inputs
 };
 
@@ -110,11 +155,16 @@ class BacksteppingController final : public Controller {
   const BacksteppingConfig& config() const { return config_; }
   /// Error dynamics of the last compute() (for logging and tests).
   const ErrorDynamics& last() const { return last_; }
+  /// Integrator states after the last compute().
+  const IntegralState& integrators() const { return integral_; }
 
  private:
   double sideslip_delta(const Vector12& x, const ErrorDynamics& ed, const ControlContext& ctx);
   double turn_rate_delta(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed,
                          const ControlContext& ctx);
+  double glide_path_offset(const Vector12& x, const ReferenceSample& ref);
+  void advance_integrators(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed, const Input& cmd,
+                           const ControlContext& ctx);
   double full_law_delta(const ErrorDynamics& ed, const Eigen::Vector3d& Gamma, double delta_now) const;
 
   const GliderModel& model_;
@@ -129,6 +179,8 @@ class BacksteppingController final : public Controller {
   double G_ = 0.0;
   bool tail_ready_ = false;
   double tail_f_ = 0.0;
+  IntegralState integral_;
+  double gamma_min_ = 0.0;  // shallowest glide angle magnitude of the model [rad]
 };
 
 }  // namespace glidetrack
