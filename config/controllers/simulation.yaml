@@ -69,3 +69,17 @@ controllers:
     pitch: {kp: 1, ki: 0, kd: 2}
     depth: {kp: 1, ki: 0, kd: 10}
     regularisation: {eps0: 0.05, l: 0.15}
+  # The design recommended for a real glider (docs/control.md, "The recommended design"): the
+  # proposed law with glide-path scheduling on the along-track error and integral action across
+  # the track. The outer loops are those of experiment.yaml's `recommended`, tuned on the
+  # benchmark's train split; the inner gains are Sec. 4.1's.
+  recommended:
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    turn_rate: {k_psi: 0.1329, heading_distance: 0.1, tail_budget: 0.6446, v_min: 0.002, lookahead: 1.0, tail_filter: 2.0}
+    glide_path: {k_t: 4.147, k_i: 0.00178, max_ratio: 0.8, fold_margin: 0.4391}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.00528, cross_max: 1, v_min: 0.005}
+    regularisation: {eps0: 0.05, l: 0.15}

@@ -14,7 +14,6 @@
 // failure); 1 plotting failed or an output could not be written; 2 bad input (worst-case logs
 // that would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM, with run.json saying so.
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,8 +22,8 @@
 #include "command_registry.h"
 #include "data_dir.h"
 #include "progress.h"
+#include "run_record.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/simulation/benchmark.h"
 #include "glidetrack/util/interrupt.h"
@@ -96,44 +95,16 @@ std::string write_report(const BenchmarkSpec& spec, Split split, const std::vect
   return summary;
 }
 
-// run.json of a benchmark or a merge, written however the command ends.
-class RunRecord {
- public:
-  RunRecord(const std::string& command, const std::string& file, const BenchmarkSpec& spec, Split split,
-            const std::filesystem::path& out, int threads)
-      : out_(out), start_(std::chrono::steady_clock::now()) {
-    info_.command = command;
-    info_.arguments = command_line();
-    info_.scenario = file;
-    info_.scenario_sha256 = sha256_file_hex(file);
-    info_.integrator = spec.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
-    info_.extra["split"] = to_string(split);
-    info_.extra["seed"] = split_settings(spec, split).seed;
-    info_.extra["controllers"] = spec.controllers.size();
-    info_.extra["threads"] = threads;
-  }
-  Json& extra() { return info_.extra; }
-  /// Writes run.json with the stop reason; returns code, or kExitFailure if run.json cannot be written.
-  int finish(int code, const std::string& stop_reason, const std::string& message = "") {
-    info_.stop_reason = stop_reason;
-    info_.message = message;
-    info_.input_files = recorded_input_files();  // the files read since the record was made too
-    info_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    try {
-      write_run_info(info_, (out_ / "run.json").string());
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      if (code == kExitOk) code = kExitFailure;
-    }
-    return code;
-  }
-  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-
- private:
-  RunInfo info_;
-  std::filesystem::path out_;
-  std::chrono::steady_clock::time_point start_;
-};
+// run.json of a benchmark or a merge: the split, its seed, the controllers and threads.
+RunRecord benchmark_record(const std::string& command, const std::string& file, const BenchmarkSpec& spec, Split split,
+                           const std::filesystem::path& out, int threads) {
+  RunRecord record(command, file, spec.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5", out);
+  record.extra()["split"] = to_string(split);
+  record.extra()["seed"] = split_settings(spec, split).seed;
+  record.extra()["controllers"] = spec.controllers.size();
+  record.extra()["threads"] = threads;
+  return record;
+}
 
 // Runs `work` (which writes the outputs), then the figures; records how it ended in run.json.
 template <typename Work>
@@ -186,7 +157,7 @@ int run_benchmark_command(BenchmarkOptions opt) {
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const int threads = thread_count(opt.threads);
 
-  RunRecord record("benchmark", opt.file, spec, split, out, threads);
+  RunRecord record = benchmark_record("benchmark", opt.file, spec, split, out, threads);
   if (!opt.shard.empty()) record.extra()["shard"] = opt.shard;
   const std::vector<long> indices = shard_cases(cases, shard);
   record.extra()["cases"] = indices.size();
@@ -241,7 +212,7 @@ int run_merge_command(const BenchmarkOptions& opt) {
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const int threads = thread_count(opt.threads);
 
-  RunRecord record("benchmark-merge", first.benchmark_file, spec, first.split, out, threads);
+  RunRecord record = benchmark_record("benchmark-merge", first.benchmark_file, spec, first.split, out, threads);
   record.extra()["cases"] = results.size();
   record.extra()["shards"] = shards.size();
   return run_and_record(record, opt, first.benchmark_file, "summary.md and cases.csv", !opt.no_plots, [&] {

@@ -25,6 +25,15 @@
 
 namespace glidetrack {
 
+double nearest_rank_quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double rank = std::ceil(q * static_cast<double>(v.size()));
+  const std::size_t i = static_cast<std::size_t>(std::max(1.0, rank)) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -309,15 +318,7 @@ double spread_of(const CaseDraws& d, const std::string& name) {
 
 // --- Statistics -----------------------------------------------------------------------------
 
-// The q-quantile by nearest rank over the finite-or-infinite values (NaN left out).
-double quantile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const double rank = std::ceil(q * static_cast<double>(v.size()));
-  const std::size_t i = static_cast<std::size_t>(std::max(1.0, rank)) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
+double quantile(std::vector<double> v, double q) { return nearest_rank_quantile(std::move(v), q); }
 
 double mean_of(const std::vector<double>& v) {
   double s = 0.0;
@@ -587,6 +588,33 @@ std::vector<long> shard_cases(long cases, const Shard& shard) {
   return v;
 }
 
+ControllerOutcome fly_case(const BenchmarkSpec& spec, const BenchmarkCase& c, const ControllerSpec& controller,
+                           const std::string& log_dir) {
+  const GliderModel model(spec.vehicle);
+  const GliderModel plant(c.plant);
+  std::unique_ptr<Controller> law = make_controller(controller, model);
+  std::unique_ptr<CsvLog> log;
+  if (!log_dir.empty()) {
+    const std::filesystem::path dir = std::filesystem::path(log_dir) / controller.name;
+    std::filesystem::create_directories(dir);
+    log = std::make_unique<CsvLog>((dir / "log.csv").string(), tracking_log_columns());
+  }
+  const TrackingResult t = run_tracking(plant, *law, *c.reference, c.run, log.get());
+  if (log) log->close();
+  ControllerOutcome o;
+  o.e_rho = t.metrics.e_rho;
+  o.e_z = t.metrics.e_z;
+  o.final_e_rho = t.metrics.final_e_rho;
+  o.max_e_rho = t.metrics.max_e_rho;
+  o.completed = t.run.reason == StopReason::kCompleted;
+  o.euler_limit_samples = t.run.euler_limit_samples;
+  o.tail_at_limit = t.actuators.delta.at_limit;
+  o.tail_travel = t.actuators.delta.travel_per_minute;
+  o.rp1_travel = t.actuators.rp1.travel_per_minute;
+  o.m0_travel = t.actuators.m0.travel_per_minute;
+  return o;
+}
+
 CaseResult run_case(const BenchmarkSpec& spec, const BenchmarkCase& c, const std::string& log_dir) {
   CaseResult r;
   r.index = c.index;
@@ -598,31 +626,7 @@ CaseResult run_case(const BenchmarkSpec& spec, const BenchmarkCase& c, const std
   r.depth_offset = c.depth_offset;
   r.heading_error = c.heading_error;
   r.current_speed = c.current_speed;
-  const GliderModel model(spec.vehicle);
-  const GliderModel plant(c.plant);
-  for (const ControllerSpec& cs : spec.controllers) {
-    std::unique_ptr<Controller> controller = make_controller(cs, model);
-    std::unique_ptr<CsvLog> log;
-    if (!log_dir.empty()) {
-      const std::filesystem::path dir = std::filesystem::path(log_dir) / cs.name;
-      std::filesystem::create_directories(dir);
-      log = std::make_unique<CsvLog>((dir / "log.csv").string(), tracking_log_columns());
-    }
-    const TrackingResult t = run_tracking(plant, *controller, *c.reference, c.run, log.get());
-    if (log) log->close();
-    ControllerOutcome o;
-    o.e_rho = t.metrics.e_rho;
-    o.e_z = t.metrics.e_z;
-    o.final_e_rho = t.metrics.final_e_rho;
-    o.max_e_rho = t.metrics.max_e_rho;
-    o.completed = t.run.reason == StopReason::kCompleted;
-    o.euler_limit_samples = t.run.euler_limit_samples;
-    o.tail_at_limit = t.actuators.delta.at_limit;
-    o.tail_travel = t.actuators.delta.travel_per_minute;
-    o.rp1_travel = t.actuators.rp1.travel_per_minute;
-    o.m0_travel = t.actuators.m0.travel_per_minute;
-    r.outcomes.push_back(o);
-  }
+  for (const ControllerSpec& cs : spec.controllers) r.outcomes.push_back(fly_case(spec, c, cs, log_dir));
   return r;
 }
 

@@ -168,3 +168,34 @@ TEST(CliBenchmark, BadInputExitsTwoAndNamesIt) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("changed"), std::string::npos) << r.err;
 }
+
+TEST(CliTune, WritesTheTunedValuesAndRefusesTheTestSplit) {
+  // Given a tuning file over a shortened benchmark: two gains, a few cases, a small swarm
+  TempDir dir;
+  const std::string bench = small_benchmark(dir, 8);
+  auto tuning = [&](const std::string& extra) {
+    write_text(dir.file("tune.yaml"),
+               "kind: tuning\nname: small\nbenchmark: " + bench + "\ncases: 6\ncontroller_presets: " +
+                   src("config/controllers/experiment.yaml") +
+                   "\npreset: recommended\nparameters:\n  glide_path.k_t: [0.05, 6.0]\n"
+                   "  turn_rate.k_psi: [0.05, 0.5]\npso: {particles: 2, iterations: 1, seed: 3}\n" + extra);
+    return dir.file("tune.yaml");
+  };
+  // When it is tuned
+  const CliResult r = run_cli({"tune", tuning(""), "--out", dir.file("t"), "--threads", "2", "--quiet"}, dir);
+  // Then it writes the summary, the tuned values by key path, the convergence and run.json
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::string values = read_text(dir.file("t/tuned.yaml"));
+  EXPECT_NE(values.find("glide_path.k_t: "), std::string::npos) << values;
+  EXPECT_NE(values.find("turn_rate.k_psi: "), std::string::npos) << values;
+  EXPECT_NE(read_text(dir.file("t/summary.md")).find("| tuned |"), std::string::npos);
+  const std::string history = read_text(dir.file("t/history.csv"));
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 3);  // header, the initial swarm, one iteration
+  EXPECT_NE(read_text(dir.file("t/run.json")).find("\"stop_reason\": \"completed\""), std::string::npos);
+  // And a tuning file that names the test split exits 2 naming the key
+  const CliResult bad = run_cli({"tune", tuning("split: test\n"), "--out", dir.file("t2"), "--quiet"}, dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("split"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("tune.yaml"), std::string::npos) << bad.err;
+}

@@ -133,7 +133,8 @@ TEST(CliCommands, OutIsADirectoryAndThreadsQuietSeedAreSpelledAlike) {
   TempDir dir;
   const std::vector<std::string> commands = {"benchmark", "benchmark-merge", "feasibility", "fit-coefficients",
                                              "glide",     "identify",        "make-force-table", "plot",
-                                             "run-robot", "sim-robot",       "simulate",    "study"};
+                                             "run-robot", "sim-robot",       "simulate",    "study",
+                                             "tune"};
   for (const std::string& c : commands) {
     const std::string help = help_of(c, dir);
     std::smatch out;
@@ -147,6 +148,7 @@ TEST(CliCommands, OutIsADirectoryAndThreadsQuietSeedAreSpelledAlike) {
       EXPECT_NE(help.find(o), std::string::npos) << c << " " << o;
   }
   EXPECT_NE(help_of("benchmark-merge", dir).find("--threads"), std::string::npos);
+  for (const char* o : {"--threads", "--quiet"}) EXPECT_NE(help_of("tune", dir).find(o), std::string::npos) << o;
   for (const char* c : {"simulate", "make-force-table", "fit-coefficients", "feasibility", "plot", "run-robot", "sim-robot"})
     EXPECT_NE(help_of(c, dir).find("--quiet"), std::string::npos) << c;
   for (const char* c : {"make-force-table", "sim-robot"})

@@ -149,6 +149,11 @@ struct Shard {
 Shard parse_shard(const std::string& text);
 std::vector<long> shard_cases(long cases, const Shard& shard);
 
+/// Flies one case with one controller (which need not be one of the spec's). With log_dir not
+/// empty, writes log_dir/<controller>/log.csv (tracking_log_columns()).
+ControllerOutcome fly_case(const BenchmarkSpec& spec, const BenchmarkCase& c, const ControllerSpec& controller,
+                           const std::string& log_dir = "");
+
 /// Runs one case with every controller. With log_dir not empty, writes
 /// log_dir/<controller>/log.csv (tracking_log_columns()).
 CaseResult run_case(const BenchmarkSpec& spec, const BenchmarkCase& c, const std::string& log_dir = "");
@@ -181,6 +186,10 @@ ShardFile read_shard_json(const std::string& path);
 /// ConfigError naming a shard file if the shards come from different benchmark files,
 /// splits, seeds, controllers or shard counts, if a shard appears twice or one is missing.
 std::vector<CaseResult> merge_shards(const std::vector<ShardFile>& shards);
+
+/// The q-quantile by nearest rank over the values, NaN left out (NaN if none is left): the
+/// quantiles of every benchmark and tuning report.
+double nearest_rank_quantile(std::vector<double> values, double q);
 
 /// Ratio of each controller's RMS e_rho to the best of the others on the same case; a run that
 /// did not complete counts as infinitely bad. NaN if every other run failed or there is none.
