@@ -33,6 +33,7 @@ CONTROLLERS = {
     "proposed": ("proposed", "proposed backstepping", "tab:blue"),
     "baseline": ("baseline", "baseline backstepping", "tab:orange"),
     "pid": ("PID", "PID", "tab:green"),
+    "recommended": ("recommended", "recommended (glide-path scheduling)", "tab:red"),
 }
 
 # Trajectory key of the shipped studies -> the reference's name in the paper.
@@ -42,8 +43,8 @@ REFERENCE_NAMES = {
     "linear": "linear glide (Sec. 4.2)",
     "sawtooth": "sawtooth-like glide (Sec. 4.2)",
 }
-CONTROLLER_ORDER = ("proposed", "baseline", "pid")
-EXTRA_COLOURS = ("tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+CONTROLLER_ORDER = ("proposed", "baseline", "pid", "recommended")
+EXTRA_COLOURS = ("tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
 
 RAD_TO_DEG = 180.0 / np.pi
 KG_TO_G = 1e3
@@ -77,7 +78,7 @@ def read_log(path, required=LOG_COLUMNS):
 
 def controller_style(name, index=0):
     """(legend label, colour) for a controller directory name: the paper's name for its three
-    controllers, the preset name (underscores as spaces) for any other."""
+    controllers and the recommended design, the preset name (underscores as spaces) for any other."""
     if name in CONTROLLERS:
         _, full, colour = CONTROLLERS[name]
         return full, colour

@@ -20,7 +20,7 @@ if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
   E2E_TARGETS=native bash scripts/e2e_under_load.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
-  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.ProposedHasTheLowest|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.EveryExampleOfTheDocs}" \
+  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.EveryExampleOfTheDocs}" \
     bash scripts/cross_aarch64.sh
   if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
     E2E_TARGETS=qemu bash scripts/e2e_under_load.sh

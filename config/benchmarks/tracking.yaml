@@ -8,7 +8,7 @@ name: "Tracking benchmark"
 description: "Seven reference families in any heading and sense of turn, offset starts, plants perturbed from Table 1, steady currents; 10 Hz control on the true state."
 vehicle: ../vehicles/miniglider.yaml
 controller_presets: ../controllers/experiment.yaml   # the gains the paper flew at 10 Hz (Sec. 5.3)
-controllers: [proposed, baseline, pid]
+controllers: [proposed, baseline, pid, recommended]
 baselines: [baseline, pid]      # every other controller is also compared with the better of these
 simulation:
   duration: 600.0               # [s], for families that set none (the runs of Sec. 4)

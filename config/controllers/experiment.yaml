@@ -74,7 +74,39 @@ controllers:
     yaw: turn_rate
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
-    turn_rate: {k_psi: 0.1329, heading_distance: 0.1, tail_budget: 0.6446, v_min: 0.002, lookahead: 1.0, tail_filter: 2.0}
-    glide_path: {k_t: 4.147, k_i: 0.00178, max_ratio: 0.8, fold_margin: 0.4391}
-    integral: {depth: 0, depth_max: 2, cross_track: 0.00528, cross_max: 1, v_min: 0.005}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    regularisation: {eps0: 0.05, l: 0.15}
+  # The recommended design with one outer loop removed each, for the ablation of
+  # docs/control.md ("Ablation").
+  recommended_without_glide_path:  # no glide-path scheduling
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 0, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    regularisation: {eps0: 0.05, l: 0.15}
+  recommended_without_along_integral:  # glide-path scheduling without its integrator
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    regularisation: {eps0: 0.05, l: 0.15}
+  recommended_without_cross_track:  # no cross-track integrator
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032}
+    integral: {depth: 0, depth_max: 2, cross_track: 0, cross_max: 1, v_min: 0.005}
     regularisation: {eps0: 0.05, l: 0.15}

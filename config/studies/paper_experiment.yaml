@@ -11,7 +11,7 @@ vehicle: ../vehicles/miniglider.yaml
 plant:
   scale: {C_D0: 1.1, C_L_alpha: 0.9, C_M0: 1.1, m_w: 0.95}   # factors on the Table 1 values
 controller_presets: ../controllers/experiment.yaml
-controllers: [proposed, baseline, pid]
+controllers: [proposed, baseline, pid, recommended]
 duration: 420.0                 # [s]
 integration: {method: rk4, step: 0.01}
 control_period: 0.1             # [s], 10 Hz (Sec. 5.3)

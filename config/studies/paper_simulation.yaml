@@ -7,7 +7,7 @@ name: "Simulation study (Sec. 4)"
 description: "Linear glide and sawtooth references, 600 s, control and RK4 at 100 Hz, Sec. 4.1 limits and gains."
 vehicle: ../vehicles/miniglider.yaml
 controller_presets: ../controllers/simulation.yaml
-controllers: [proposed, baseline, pid, proposed_sideslip, baseline_sideslip, proposed_faithful, baseline_faithful]
+controllers: [proposed, baseline, pid, recommended, proposed_sideslip, baseline_sideslip, proposed_faithful, baseline_faithful]
 duration: 600.0                 # [s]
 integration: {method: rk4, step: 0.01}
 control_period: 0.01            # [s]

@@ -10,7 +10,7 @@ vehicle: ../vehicles/miniglider.yaml
 plant:
   scale: {C_D0: 1.2, C_L_alpha: 0.8, C_Fs_delta: 0.8, C_MY_beta: 0.8, K_q2: 1.2}
 controller_presets: ../controllers/simulation.yaml
-controllers: [proposed, baseline, pid]
+controllers: [proposed, baseline, pid, recommended]
 duration: 600.0                 # [s]
 integration: {method: rk4, step: 0.01}
 control_period: 0.01            # [s]

@@ -52,6 +52,7 @@ namespace {
 
 constexpr double kGlideAlphaMax = 0.6;   // [rad]: the steady-glide solver's default search range
 constexpr double kRefSpeedFloor = 1e-3;  // [m/s]: below this the reference has no horizontal direction
+constexpr double kGlideSpeedFloor = 0.01;  // [m/s]: below this the glide-path shift is 0
 
 // Unit horizontal direction of the reference and its rate (zero where the reference has no
 // horizontal motion).
@@ -277,9 +278,10 @@ double BacksteppingController::glide_path_offset(const Vector12& x, const Refere
   const double ratio = std::clamp(gp.k_t * e_t + integral_.sigma_t, -gp.max_ratio, gp.max_ratio);
   if (!std::isfinite(ratio)) return 0.0;
   // Glide angles (< 0 descending) of the reference and of the wanted glide, kept between the
-  // model's shallowest glide (with margin) and 10 degrees off the vertical.
-  constexpr double kSteepest = 1.3962634015954636;  // 80 degrees
-  const double g_lo = std::min(gamma_min_ * (1.0 + gp.fold_margin), 1.2);
+  // model's shallowest glide (with margin) and 65 degrees: steeper glides leave the pitch too
+  // little room below the Euler-angle limit once xi adds its share.
+  constexpr double kSteepest = 1.1344640137963142;  // 65 degrees
+  const double g_lo = std::min(gamma_min_ * (1.0 + gp.fold_margin), kSteepest);
   auto held = [&](double u) {
     const double g = std::atan2(-w_ref, u);
     const double m = std::clamp(std::abs(g), g_lo, kSteepest);
@@ -290,7 +292,11 @@ double BacksteppingController::glide_path_offset(const Vector12& x, const Refere
   const double a_ref = steady_glide_alpha(c, g_ref, kGlideAlphaMax);
   const double a_want = steady_glide_alpha(c, g_want, kGlideAlphaMax);
   if (!(std::isfinite(a_ref) && std::isfinite(a_want))) return 0.0;
-  integral_.pitch_offset = (g_want + a_want) - (g_ref + a_ref);
+  // The steady-glide map means nothing to a glider too slow to glide (through a turn at the
+  // bottom or top of a yo-yo): there the shift fades out, from its full value at 2 cm/s to 0 at
+  // 1 cm/s, and the law tracks the paper's theta_d.
+  const double fade = std::clamp((x.segment<3>(kV1).norm() - kGlideSpeedFloor) / kGlideSpeedFloor, 0.0, 1.0);
+  integral_.pitch_offset = fade * ((g_want + a_want) - (g_ref + a_ref));
   return integral_.pitch_offset;
 }
 

@@ -311,7 +311,9 @@ std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, co
     std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
     std::unique_ptr<CsvLog> log;
     if (!out_dir.empty()) log = std::make_unique<CsvLog>((trial_dir(ri, trial) / "log.csv").string(), experiment_log_columns());
-    const std::uint64_t seed = Rng::stream(study.seed, ri * 1000 + trial).next_u64();
+    // Trial k of a trajectory draws the same noise, current and tank for every controller: the
+    // comparison is paired, and adding a controller changes no other controller's numbers.
+    const std::uint64_t seed = Rng::stream(study.seed, ti * 1000 + trial).next_u64();
     run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());
     if (log) log->close();  // a write error fails the study instead of passing unnoticed
     if (on_trial_done) on_trial_done();

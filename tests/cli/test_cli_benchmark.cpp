@@ -76,9 +76,9 @@ TEST(CliBenchmark, ThreeShardsMergeToTheBytesOfOneUnshardedRun) {
     ASSERT_TRUE(b.count(name)) << name;
     EXPECT_TRUE(b.at(name) == bytes) << name << " differs";
   }
-  // 8 cases x 3 controllers, and a header.
+  // 8 cases x 4 controllers, and a header.
   const std::string csv = a.at("cases.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 33);
   EXPECT_NE(a.at("summary.md").find("## Feasible cases"), std::string::npos);
   // The seed is the one given, recorded in the report and in run.json, and draws other cases
   // than the file's

@@ -244,12 +244,12 @@ TEST(CliCommands, SeedOverridesAnExperimentStudysSeedAndIsRecorded) {
   EXPECT_NE(read_text(dir.file("a/run.json")).find("\"seed\": 2021,"), std::string::npos);
   // and run.json gives each trial's length: 20 s at the 10 Hz loop of Sec. 5.3, 201 cycles
   const glidetrack::Json json = glidetrack::Json::parse(read_text(dir.file("a/run.json")));
-  ASSERT_EQ(json["run_results"].size(), 6u) << json.dump();  // 2 trajectories x 3 controllers x 1 trial
+  ASSERT_EQ(json["run_results"].size(), 8u) << json.dump();  // 2 trajectories x 4 controllers x 1 trial
   for (const auto& r : json["run_results"]) {
     EXPECT_EQ(r["trial"].get<int>(), 0);
     EXPECT_EQ(r["control_steps"].get<long>(), 201) << r.dump();
     EXPECT_DOUBLE_EQ(r["t_end"].get<double>(), 20.0) << r.dump();
   }
-  EXPECT_EQ(json["control_steps"].get<long>(), 6 * 201);
+  EXPECT_EQ(json["control_steps"].get<long>(), 8 * 201);
   EXPECT_DOUBLE_EQ(json["t_end"].get<double>(), 20.0);
 }

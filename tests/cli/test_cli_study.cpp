@@ -80,9 +80,9 @@ TEST(CliStudy, ShortSimulationStudyWritesTableRmsLogsAndFigures) {
   // run.json names the study kind, the build, and every file the study read with its hash
   const glidetrack::Json run = glidetrack::Json::parse(read_text(dir.file("out/run.json")));
   EXPECT_EQ(run["kind"].get<std::string>(), "simulation");
-  EXPECT_EQ(run["runs"].get<int>(), 14);  // 2 references x 7 controllers
+  EXPECT_EQ(run["runs"].get<int>(), 16);  // 2 references x 8 controllers
   // and how long each run was: its log's rows and last time, summed and maxed for the study
-  ASSERT_EQ(run["run_results"].size(), 14u) << run.dump();
+  ASSERT_EQ(run["run_results"].size(), 16u) << run.dump();
   long rows = 0;
   for (const auto& one : run["run_results"]) {
     const std::string text = read_text(dir.file("out/" + one["log"].get<std::string>()));

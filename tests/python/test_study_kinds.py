@@ -39,7 +39,7 @@ def test_the_experiment_study_agrees_with_the_cli(cli_experiment, tmp_path):
     cli = json.loads((cli_experiment / "rms.json").read_text())
     py = gt.study("paper_experiment", out=str(tmp_path), threads=2)
     assert_same_numbers(py, cli)
-    assert list(py) == ["eq21", "eq22"] and list(py["eq21"]) == ["proposed", "baseline", "pid"]
+    assert list(py) == ["eq21", "eq22"] and list(py["eq21"]) == ["proposed", "baseline", "pid", "recommended"]
     for traj in py.values():
         for row in traj.values():
             assert row["trials"] == row["completed"] == 10 and row["euler_limit_trials"] == 0

@@ -282,7 +282,7 @@ TEST(Benchmark, BadBenchmarkFilesNameTheKeyAndLine) {
       {{{"yoyo: \\{weight: 1\\}", "yoyo: {weight: -1}"}}, "families.yoyo.weight"},
       {{{"figure_eight: \\{weight: 0\\.25, duration: 420\\.0\\}", "figure_eight: {weight: 0.25, duration: 420.05}"}},
        "families.figure_eight.duration: expected a valid run length"},
-      {{{"controllers: \\[proposed, baseline, pid\\]", "controllers: [proposed, bogus]"}}, "controllers[1]"},
+      {{{"controllers: \\[proposed, baseline, pid, recommended\\]", "controllers: [proposed, bogus]"}}, "controllers[1]"},
       {{{"baselines: \\[baseline, pid\\]", "baselines: [baseline, recommended_x]"}}, "baselines[1]"},
       {{{"hydrodynamics: 0\\.2", "hydrodynamics: 1.5"}}, "perturbation.hydrodynamics"},
       {{{"probability: 0\\.5", "probability: 2"}}, "current.probability"},

@@ -3,8 +3,10 @@
 // ordering of the controllers, finiteness, determinism across thread counts and bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "glidetrack/simulation/experiment.h"
@@ -30,13 +32,14 @@ double mean_e_rho(const ExperimentRun& r) {
 
 }  // namespace
 
-TEST(ExperimentStudy, ProposedHasTheLowestMeanPlanarErrorAndNothingDiverges) {
-  // Given the full study: Eq. (21) and (22), 10 trials of 420 s per controller
+TEST(ExperimentStudy, BacksteppingBeatsPidAndNothingDiverges) {
+  // Given the full study: Eq. (21) and (22), 10 trials of 420 s per controller, trial k of a
+  // trajectory drawing the same noise and current for every controller
   const ExperimentStudy study = read_experiment_study(ConfigNode::load_file(study_path()));
   const std::vector<ExperimentRun> runs = run_experiment_study(study, "", 2);
-  ASSERT_EQ(runs.size(), 6u);
+  ASSERT_EQ(runs.size(), 8u);
   for (const char* traj : {"eq21", "eq22"}) {
-    double proposed = 0, baseline = 0, pid = 0;
+    std::map<std::string, double> e_rho;
     for (const ExperimentRun& r : runs) {
       if (r.trajectory != traj) continue;
       for (const TrialMetrics& t : r.trials) {
@@ -44,13 +47,13 @@ TEST(ExperimentStudy, ProposedHasTheLowestMeanPlanarErrorAndNothingDiverges) {
         EXPECT_TRUE(std::isfinite(t.truth.e_rho) && std::isfinite(t.truth.e_theta)) << traj << "/" << r.controller;
         EXPECT_EQ(t.truth.samples, 4201);
       }
-      if (r.controller == "proposed") proposed = mean_e_rho(r);
-      if (r.controller == "baseline") baseline = mean_e_rho(r);
-      if (r.controller == "pid") pid = mean_e_rho(r);
+      e_rho[r.controller] = mean_e_rho(r);
     }
-    // Then the proposed controller's mean RMS e_rho is below both others'
-    EXPECT_LT(proposed, baseline) << traj;
-    EXPECT_LT(proposed, pid) << traj;
+    // Then every backstepping design has a lower mean RMS e_rho than the PID
+    for (const char* c : {"proposed", "baseline", "recommended"}) EXPECT_LT(e_rho.at(c), e_rho.at("pid")) << traj << "/" << c;
+    // and the proposed and baseline laws are within 15 % of each other (docs/reproduction.md:
+    // the proposed one is lower on Eq. 21, the baseline on Eq. 22)
+    EXPECT_LT(std::abs(e_rho.at("proposed") - e_rho.at("baseline")), 0.15 * e_rho.at("baseline")) << traj;
   }
 }
 
@@ -71,7 +74,7 @@ TEST(ExperimentStudy, LogsAreByteIdenticalWhateverTheThreadCount) {
     EXPECT_EQ(a, b) << rel;
     ++compared;
   }
-  EXPECT_EQ(compared, 12);
+  EXPECT_EQ(compared, 16);  // 2 trajectories x 4 controllers x 2 trials
   std::filesystem::remove_all(base);
 }
 

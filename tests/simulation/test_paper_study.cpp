@@ -93,3 +93,12 @@ TEST(PaperStudy, LogsAreByteIdenticalWhateverTheThreadCount) {
   }
   std::filesystem::remove_all(base);
 }
+
+TEST(PaperStudy, RecommendedKeepsTheMarginsOfTable2) {
+  // The recommended design (docs/control.md) on the paper's own references and perfect model
+  for (const auto& [traj, bound] : {std::pair<const char*, double>{"linear", 0.70}, {"sawtooth", 0.85}}) {
+    const auto& m = metrics_of(traj);
+    const double ratio = m.at("recommended").e_rho / std::min(m.at("baseline").e_rho, m.at("pid").e_rho);
+    EXPECT_LE(ratio, bound) << traj;
+  }
+}

@@ -39,11 +39,11 @@ TEST(StudyFile, EveryShippedStudyIsReadAsTheKindItNames) {
     EXPECT_EQ(s.file(), study_path(name));
     EXPECT_EQ(s.seed().has_value(), std::string(kind) != "simulation") << name;
   }
-  // Given the experiment study (2 trajectories x 3 controllers x 10 trials), its budget and the paper study
+  // Given the experiment study (2 trajectories x 4 controllers x 10 trials), its budget and the paper study
   const StudyFile exp = shipped("paper_experiment");
-  EXPECT_EQ(exp.jobs(), 60u);
+  EXPECT_EQ(exp.jobs(), 80u);
   EXPECT_STREQ(exp.job_unit(), "trials");
-  EXPECT_EQ(exp.logs().count, 60.0);
+  EXPECT_EQ(exp.logs().count, 80.0);
   EXPECT_EQ(exp.logs().columns, experiment_log_columns().size());
   EXPECT_EQ(exp.sim().control_period, 0.1);
   const StudyFile budget = shipped("experiment_error_budget");
@@ -93,9 +93,9 @@ TEST(StudyFile, AnExperimentReportsEveryTrialOverItsWholeLength) {
   const StudyReport r = run_study_file(s, "", 2, [&] { ++done; });
   // Then every trial was reported once, ran 201 control cycles (t = 0, 0.1, ..., 20 s) and the
   // numbers are those of the experiment study run on its own
-  EXPECT_EQ(done.load(), 12);
-  EXPECT_EQ(r.run_count, 12u);
-  ASSERT_EQ(r.runs.size(), 12u);
+  EXPECT_EQ(done.load(), 16);  // 2 trajectories x 4 controllers x 2 trials
+  EXPECT_EQ(r.run_count, 16u);
+  ASSERT_EQ(r.runs.size(), 16u);
   EXPECT_EQ(r.results_name, "rms.json");
   for (const StudyRunRecord& run : r.runs) {
     EXPECT_TRUE(run.completed) << run.trajectory << "/" << run.controller << ": " << run.message;
@@ -124,7 +124,7 @@ TEST(StudyFile, ABudgetCountsItsTrialsAndReportsNoProgress) {
   EXPECT_EQ(done, 0);
   EXPECT_EQ(r.results_name, "budget.json");
   EXPECT_TRUE(r.runs.empty());
-  EXPECT_EQ(r.run_count, 2u * 2u * 3u * 2u);  // rows x trajectories x controllers x trials
+  EXPECT_EQ(r.run_count, 2u * 2u * 4u * 2u);  // rows x trajectories x controllers x trials
   EXPECT_EQ(r.results["rows"].size(), 2u);
   EXPECT_EQ(r.results["rows"][1]["name"], "full");
 }

@@ -58,7 +58,7 @@ TEST(Tuning, BadFilesAreRefusedAtTheirKey) {
   const std::string unknown = error_of(tuning_yaml("  glide_path.k_x: [0.0, 1.0]\n"));
   EXPECT_NE(unknown.find("parameters.glide_path.k_x"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("glide_path.k_t"), std::string::npos) << unknown;  // the names it knows
-  const std::string outside = error_of(tuning_yaml("  glide_path.k_t: [3.0, 6.0]\n"));
+  const std::string outside = error_of(tuning_yaml("  glide_path.k_t: [0.05, 1.0]\n"));
   EXPECT_NE(outside.find("holds the preset's own value"), std::string::npos) << outside;
   const std::string empty_box = error_of(tuning_yaml("  glide_path.k_t: [2.0, 2.0]\n"));
   EXPECT_NE(empty_box.find("lower < upper"), std::string::npos) << empty_box;
