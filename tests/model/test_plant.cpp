@@ -212,7 +212,9 @@ TEST(Plant, FliesEveryRunOfThePaperStudyAsTheEulerAngleFormDoes) {
   const GliderModel model(study.vehicle), plant_model(study.plant);
   const SimulationSettings& s = study.run.sim;
   int compared = 0;
-  for (const auto& [traj, reference] : study.trajectories) {
+  for (const auto& trajectory : study.trajectories) {
+    const std::string& traj = trajectory.first;
+    const Reference& reference = *trajectory.second;
     for (const ControllerSpec& spec : study.controllers) {
       if (spec.name.find("faithful") != std::string::npos) continue;
       std::unique_ptr<Controller> ca = make_controller(spec, model), cb = make_controller(spec, model);
@@ -220,7 +222,7 @@ TEST(Plant, FliesEveryRunOfThePaperStudyAsTheEulerAngleFormDoes) {
         return [&, cp = &c](double t, const Vector12& x, const Input& achieved) {
           State st;
           st.x = x;
-          return cp->compute(st, reference->sample(t), t, ControlContext{achieved, s.control_period});
+          return cp->compute(st, reference.sample(t), t, ControlContext{achieved, s.control_period});
         };
       };
       std::vector<Vector12> plant, euler;

@@ -161,7 +161,9 @@ long feed(HostileServer& srv, const FailsafeSettings& fs) {
     RobotLink link(protocol, ls);
     RuntimeSettings rs;
     rs.clock = ClockSource::kServer;
-    rs.duration = 1e6;
+    // Longer than any run here (each ends at a failsafe within the 10^4 cycles its lines allow);
+    // the runtime reserves its timing statistics for the whole duration.
+    rs.duration = 1e4;
     rs.reconnect_attempts = 0;
     RobotRuntime runtime(link, p.cycle, rs);
     State x0;
