@@ -101,11 +101,12 @@ class Child {
   void signal(int sig) {
     if (pid_ > 0 && !done_) ::kill(pid_, sig);
   }
-  /// Exit code, or -1 if it is still running after timeout_s (wall clock), or 128 + signal.
+  /// Exit code, or -1 if it is still running after timeout_s (wall clock; 0 checks once), or
+  /// 128 + signal.
   int wait(double timeout_s) {
     if (done_) return code_;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
+    for (;;) {
       int st = 0;
       const pid_t r = ::waitpid(pid_, &st, WNOHANG);
       if (r == pid_) {
@@ -113,9 +114,9 @@ class Child {
         code_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
         return code_;
       }
+      if (std::chrono::steady_clock::now() >= end) return -1;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    return -1;
   }
 
  private:

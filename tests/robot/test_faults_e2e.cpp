@@ -8,7 +8,9 @@
 // (stall, delay, disconnect) last in wall-clock time and are drilled in real time; there no
 // verdict rests on a wall-clock latency bound, which a loaded machine can break: the log says
 // when the fault began and what each cycle saw, and the failsafe must fire at the first cycle
-// at which its rule holds on what was logged.
+// at which its rule holds on what was logged. Where the sensor timeout is not under test it is
+// set beyond any run, so late replies cannot latch it; where it is, a run in which late replies
+// latched it before the fault is flown again.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -29,6 +31,9 @@ namespace {
 
 constexpr double kPeriod = 0.1;
 constexpr double kTimeout = 0.5;
+// For the drills whose failsafe is not the sensor timeout: late replies on a loaded machine
+// must not latch one before the fault under test.
+constexpr double kNoSensorTimeout = 1e6;
 
 long count_lines(const std::string& path) {
   std::ifstream f(path);
@@ -88,8 +93,21 @@ Drill run_drill(const std::string& name, const std::string& fault_line, const st
   if (port == 0) return d;
   Child run({"run-robot", dir + "/run.yaml", "--port", std::to_string(port), "--out", dir + "/run", "--quiet"},
             dir + "/run.out");
-  EXPECT_TRUE(wait_for_rows(dir + "/run/log.csv", 15, 120.0 * time_scale())) << read_text(dir + "/run.out");
-  send_line(port, fault_line);
+  // The fault once 15 cycles are logged, unless the run has ended before (a failsafe that the
+  // caller judges from the log)
+  const double guard = monotonic_now() + 120.0 * time_scale();
+  bool running = true;
+  while (!wait_for_rows(dir + "/run/log.csv", 15, 0.1)) {
+    if (run.wait(0.0) != -1) {
+      running = false;
+      break;
+    }
+    if (monotonic_now() > guard) {
+      ADD_FAILURE() << "no 15 cycles logged after " << 120.0 * time_scale() << " s: " << read_text(dir + "/run.out");
+      break;
+    }
+  }
+  if (running) send_line(port, fault_line);
   d.exit_code = run.wait(120.0 * time_scale());
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(10.0 * time_scale()), 0);
@@ -170,6 +188,24 @@ void expect_failsafe(const Drill& d, FailsafeReason reason) {
   EXPECT_NE(d.events.find(std::string("failsafe ") + failsafe_reason_name(reason)), std::string::npos) << d.events;
 }
 
+// A real-time drill of the sensor timeout. A loaded machine can answer late before the fault as
+// well, and the failsafe then fires, rightly, before the fault: that run drills nothing and is
+// flown again, up to 5 times. How often depends on the machine; the verdict does not.
+Drill run_sensor_timeout_drill(const std::string& name, const std::string& fault_line, const std::string& kind) {
+  Drill d;
+  for (int attempt = 1; attempt <= 5; ++attempt) {
+    d = run_drill(name, fault_line, kind);
+    const long first = first_failsafe_row(d.log);
+    const int c_tc = d.log.column("t_clock");
+    if (first < 1 || c_tc < 0 || first != first_sensor_timeout_row(d.log, kTimeout)) return d;
+    const double t_first = d.log.rows[static_cast<std::size_t>(first)][static_cast<std::size_t>(c_tc)];
+    if (std::isfinite(d.t_fault) && t_first >= d.t_fault - kPeriod - 0.02) return d;
+    std::printf("%s: attempt %d met a sensor timeout at t_clock = %.3f s, before the fault (late replies)\n",
+                name.c_str(), attempt, t_first);
+  }
+  return d;
+}
+
 // A stepped drill: the fault scheduled in the server config at server time t_fault, a 10 s
 // mission with a 1 s hold.
 struct SteppedDrill {
@@ -227,19 +263,20 @@ TEST(FaultDrill, GarbageLinesGiveSensorTimeout) {
 }
 
 TEST(FaultDrill, AStalledConnectionGivesSensorTimeout) {
-  const Drill d = run_drill("stall", "F,stall,10,\n", "stall");
+  const Drill d = run_sensor_timeout_drill("stall", "F,stall,10,\n", "stall");
   expect_failsafe(d, FailsafeReason::kSensorTimeout);
   EXPECT_NE(d.events.find("last reply: timeout"), std::string::npos) << d.events;
 }
 
 TEST(FaultDrill, RepliesDelayedPastTheReadWindowGiveSensorTimeout) {
-  const Drill d = run_drill("delay", "F,delay,10,0.3,\n", "delay");
+  const Drill d = run_sensor_timeout_drill("delay", "F,delay,10,0.3,\n", "delay");
   expect_failsafe(d, FailsafeReason::kSensorTimeout);
 }
 
 TEST(FaultDrill, ABrokenConnectionGivesConnectionLostAtOnce) {
   RunOptions ro;
   ro.reconnect_attempts = 0;
+  ro.sensor_timeout = kNoSensorTimeout;
   const Drill d = run_drill("disconnect", "F,disconnect,10,\n", "disconnect", ro);
   expect_failsafe(d, FailsafeReason::kConnectionLost);
 }
@@ -249,6 +286,7 @@ TEST(FaultDrill, TheRuntimeReconnectsAfterTheConnectionReturns) {
   RunOptions ro;
   ro.hold = 4.0;
   ro.reconnect_interval = 0.3;
+  ro.sensor_timeout = kNoSensorTimeout;
   const Drill d = run_drill("reconnect", "F,disconnect,1.0,\n", "disconnect", ro);
   expect_failsafe(d, FailsafeReason::kConnectionLost);
   // Then a reconnect succeeds after the fault, and the runtime commands the safe state on it
@@ -267,6 +305,7 @@ TEST(StopSignal, SigtermEndsTheRunWithTheSafeStateCommandedAndTheLogComplete) {
   write_file(dir + "/sim.yaml", sim_yaml(so));
   RunOptions ro;
   ro.duration = 60.0;
+  ro.sensor_timeout = kNoSensorTimeout;  // only the signal may end this run
   write_file(dir + "/run.yaml", run_yaml(ro));
   Child sim({"sim-robot", dir + "/sim.yaml", "--port", "0", "--port-file", dir + "/port", "--out", dir + "/sim",
              "--lifetime", std::to_string(120.0 * time_scale()), "--quiet"},
