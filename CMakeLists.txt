@@ -15,6 +15,19 @@ option(GLIDETRACK_BUILD_TESTS "Build the unit tests" ON)
 option(GLIDETRACK_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(GLIDETRACK_BUILD_EXAMPLES "Build the self-checking examples" ON)
 option(GLIDETRACK_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/python3)" ON)
+option(GLIDETRACK_SANITIZE
+  "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, float-cast-overflow included (scripts/sanitize.sh)"
+  OFF)
+
+# Sanitizers apply to every target below: library, CLI, tests and examples. GCC's and clang's
+# `undefined` leave float-cast-overflow out (a double too large for its integer type), so it is
+# named; any report aborts the process, so a test that triggers one fails.
+if(GLIDETRACK_SANITIZE)
+  set(GLIDETRACK_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${GLIDETRACK_SANITIZER_FLAGS} -g)
+  add_link_options(${GLIDETRACK_SANITIZER_FLAGS})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -98,6 +111,15 @@ if(GLIDETRACK_BUILD_TESTS)
   endforeach()
   # The robot-protocol fuzzer (libFuzzer, ASan, UBSan) as a bounded-time CTest test.
   add_subdirectory(fuzz)
+  # A sanitized build checks that its instrumentation is on: each deliberate defect aborts.
+  if(GLIDETRACK_SANITIZE)
+    add_executable(sanitizer_probe cmake/sanitizer_probe.cpp)
+    add_test(NAME sanitize.ProbeWithoutDefectExits0 COMMAND sanitizer_probe none)
+    foreach(defect float-cast-overflow signed-overflow heap-buffer-overflow leak)
+      add_test(NAME sanitize.ProbeAbortsOn.${defect} COMMAND sanitizer_probe ${defect})
+      set_tests_properties(sanitize.ProbeAbortsOn.${defect} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+  endif()
   if(NOT CMAKE_CROSSCOMPILING)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand

@@ -4,13 +4,15 @@
 #   1. the native suite (with the bounded-time protocol fuzzer);
 #   2. the stepped-clock end-to-end robot tests 5 times under load: two CPU-bound processes
 #      pinned to the same core (scripts/e2e_under_load.sh);
-#   3. the aarch64 cross build with its tests under qemu-user (scripts/cross_aarch64.sh), and
+#   3. the whole native suite again under AddressSanitizer and UndefinedBehaviorSanitizer
+#      (scripts/sanitize.sh);
+#   4. the aarch64 cross build with its tests under qemu-user (scripts/cross_aarch64.sh), and
 #      the end-to-end robot tests 5 times under load there too.
 # Under emulation the study-level integration tests, which the native run has just passed and
 # which take minutes under qemu, are left out, and so is the run of every documented plot
 # example (Python draws those figures, whatever the architecture of the CLI); every unit test
-# and the runtime-against-simulator tests run. GLIDETRACK_SKIP_LOAD=1 and
-# GLIDETRACK_SKIP_AARCH64=1 leave out steps 2 and 3.
+# and the runtime-against-simulator tests run. GLIDETRACK_SKIP_LOAD=1,
+# GLIDETRACK_SKIP_SANITIZE=1 and GLIDETRACK_SKIP_AARCH64=1 leave out steps 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -18,6 +20,9 @@ bash scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
   E2E_TARGETS=native bash scripts/e2e_under_load.sh
+fi
+if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
+  bash scripts/sanitize.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
   CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.EveryExampleOfTheDocs}" \

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Builds glidetrack with GLIDETRACK_SANITIZE=ON (AddressSanitizer with LeakSanitizer,
+# UndefinedBehaviorSanitizer and float-cast-overflow) in ./build-sanitize, with clang when it is
+# installed (scripts/setup.sh installs it) and the default compiler otherwise, then runs the
+# whole native test suite under it. Any sanitizer report aborts the process under test, so the
+# test fails. Left out here: the protocol fuzzer (fuzz.*), which runs under the same sanitizers
+# in the normal build, and the install tests (install.*), which build a consumer project with
+# the plain compiler against the installed library: instrumented, it needs the sanitizer
+# runtimes, and its debug information names the source tree. Both run in the normal build.
+#
+#   bash scripts/sanitize.sh                  # configure, build, test
+#   SANITIZE_TEST_FILTER='robot\.' bash scripts/sanitize.sh   # a ctest -R filter
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+build="${SANITIZE_BUILD_DIR:-build-sanitize}"
+compiler_args=()
+if command -v clang++ >/dev/null 2>&1; then
+  compiler_args=(-DCMAKE_CXX_COMPILER=clang++)
+fi
+cmake -S . -B "$build" -G Ninja "${compiler_args[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLIDETRACK_SANITIZE=ON \
+  -DGLIDETRACK_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" --parallel "$(nproc)"
+built=$(date +%s)
+echo "sanitize: built after $(( built - start )) s"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# The instrumented code runs a few times slower; the wall-clock bounds of the real-time robot
+# tests are scaled as for emulation.
+export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-2}"
+ctest_args=(--test-dir "$build" --output-on-failure --parallel "$(nproc)" -E '^(fuzz|install)\.')
+if [ -n "${SANITIZE_TEST_FILTER:-}" ]; then
+  ctest_args+=(-R "$SANITIZE_TEST_FILTER")
+fi
+ctest "${ctest_args[@]}"
+echo "sanitize: tests passed after $(( $(date +%s) - built )) s (total $(( $(date +%s) - start )) s)"
