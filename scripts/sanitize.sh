@@ -11,6 +11,7 @@
 #
 #   bash scripts/sanitize.sh                  # configure, build, test
 #   SANITIZE_TEST_FILTER='robot\.' bash scripts/sanitize.sh   # a ctest -R filter
+#   SANITIZE_TEST_EXCLUDE='PaperStudy' bash scripts/sanitize.sh  # more tests to leave out (-E)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -29,7 +30,7 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # The instrumented code runs a few times slower; the wall-clock bounds of the real-time robot
 # tests are scaled as for emulation.
 export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-2}"
-ctest_args=(--test-dir "$build" --output-on-failure --parallel "$(nproc)" -E '^(fuzz|install)\.')
+ctest_args=(--test-dir "$build" --output-on-failure --parallel "$(nproc)" -E "^(fuzz|install)\\.${SANITIZE_TEST_EXCLUDE:+|$SANITIZE_TEST_EXCLUDE}")
 if [ -n "${SANITIZE_TEST_FILTER:-}" ]; then
   ctest_args+=(-R "$SANITIZE_TEST_FILTER")
 fi

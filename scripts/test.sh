@@ -4,15 +4,17 @@
 #   1. the native suite (with the bounded-time protocol fuzzer);
 #   2. the stepped-clock end-to-end robot tests 5 times under load: two CPU-bound processes
 #      pinned to the same core (scripts/e2e_under_load.sh);
-#   3. the whole native suite again under AddressSanitizer and UndefinedBehaviorSanitizer
+#   3. the native suite again under AddressSanitizer and UndefinedBehaviorSanitizer
 #      (scripts/sanitize.sh);
 #   4. the aarch64 cross build with its tests under qemu-user (scripts/cross_aarch64.sh), and
 #      the end-to-end robot tests 5 times under load there too.
-# Under emulation the study-level integration tests, which the native run has just passed and
-# which take minutes under qemu, are left out, and so is the run of every documented plot
-# example (Python draws those figures, whatever the architecture of the CLI); every unit test
-# and the runtime-against-simulator tests run. GLIDETRACK_SKIP_LOAD=1,
-# GLIDETRACK_SKIP_SANITIZE=1 and GLIDETRACK_SKIP_AARCH64=1 leave out steps 2, 3 and 4.
+# Under the sanitizers and under emulation the study-level integration tests, which the native
+# run has just passed and which take minutes there, are left out: they run the code of the unit
+# tests on whole studies. Under emulation so is the run of every documented plot example
+# (Python draws those figures, whatever the architecture of the CLI). Every unit test and the
+# runtime-against-simulator tests run; `bash scripts/sanitize.sh` alone runs the whole suite
+# sanitized. GLIDETRACK_SKIP_LOAD=1, GLIDETRACK_SKIP_SANITIZE=1 and GLIDETRACK_SKIP_AARCH64=1
+# leave out steps 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -22,7 +24,8 @@ if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
   E2E_TARGETS=native bash scripts/e2e_under_load.sh
 fi
 if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
-  bash scripts/sanitize.sh
+  SANITIZE_TEST_EXCLUDE="${SANITIZE_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.ProposedHasTheLowest|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated}" \
+    bash scripts/sanitize.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
   CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.EveryExampleOfTheDocs}" \
