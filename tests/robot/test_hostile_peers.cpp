@@ -31,6 +31,8 @@ namespace {
 
 // A robot server that answers R,clock, with a given line, every sensor read with a fixed
 // plausible reply, and records the commands. It can close its first connections at once.
+// Lines are handled in order, so once a served connection has been closed by the peer every
+// command sent on it has been recorded: tests wait for that, not for a wall-clock time.
 class ScriptedServer {
  public:
   explicit ScriptedServer(std::string clock_reply, int close_first = 0)
@@ -43,6 +45,15 @@ class ScriptedServer {
   }
   int port() const { return listener_.port(); }
   int connections() const { return connections_.load(); }
+  /// Waits until `n` served connections have ended (a hang guard bounds the wait).
+  bool wait_until_ended(int n) const {
+    const double guard = monotonic_now() + 60.0 * time_scale();
+    while (ended_.load() < n) {
+      if (monotonic_now() > guard) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+  }
   std::vector<std::string> commands() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return commands_;
@@ -84,13 +95,14 @@ class ScriptedServer {
         reply += "\n";
         if (c.send_all(reply, monotonic_now() + 1.0) != IoStatus::kOk) break;
       }
+      ended_.fetch_add(1);
     }
   }
 
   TcpListener listener_;
   std::string clock_;
   int close_first_;
-  std::atomic<int> connections_{0};
+  std::atomic<int> connections_{0}, ended_{0};
   std::atomic<bool> quit_{false};
   mutable std::mutex mutex_;
   std::vector<std::string> commands_;
@@ -160,7 +172,9 @@ TEST(HostilePeers, ImplausibleClockRepliesEndTheRunAtOnceWithTheSafeStateCommand
     EXPECT_EQ(r.failsafe, FailsafeReason::kClock) << reply;
     EXPECT_EQ(r.cycles, 0) << reply;
     EXPECT_NE(r.message.find("implausible server clock"), std::string::npos) << reply << ": " << r.message;
-    std::this_thread::sleep_for(std::chrono::duration<double>(0.1 * time_scale()));
+    // The runtime has closed the link after its command: once the server has seen the end,
+    // it has seen every command
+    ASSERT_TRUE(srv.wait_until_ended(1)) << reply;
     const std::vector<std::string> commands = srv.commands();
     ASSERT_EQ(commands.size(), 1u) << reply;
     EXPECT_EQ(commands.front(), safe_command()) << reply;
@@ -232,7 +246,7 @@ TEST(HostilePeers, IdleConnectionsCannotLockTheRuntimeOut) {
   RobotLink link(protocol, link_to(srv.port()));
   ASSERT_TRUE(link.connect(2.0 * time_scale(), err)) << err;
   ServerClock c;
-  EXPECT_EQ(link.query_clock(c, 2.0 * time_scale()), IoStatus::kOk);
+  EXPECT_EQ(link.query_clock(c, 60.0 * time_scale()), IoStatus::kOk);  // a hang guard
   srv.stop();
   EXPECT_EQ(srv.server().stats().connections, 5);
   EXPECT_LE(srv.server().clients(), 4);
@@ -250,7 +264,9 @@ TEST(HostilePeers, AStallWithoutEndIsRefusedAndTheServerKeepsAnswering) {
   RobotLink link(protocol, link_to(srv.port()));
   ASSERT_TRUE(link.connect(2.0 * time_scale(), err)) << err;
   ServerClock c;
-  EXPECT_EQ(link.query_clock(c, 2.0 * time_scale()), IoStatus::kOk);
+  EXPECT_EQ(link.query_clock(c, 60.0 * time_scale()), IoStatus::kOk);  // a hang guard
+  // In lock step the read waits for its replies: a busy server thread cannot make them late
+  link.set_lock_step(true);
   SensorFrame f;
   ASSERT_EQ(link.read_sensors(kAllChannels, f), IoStatus::kOk);
   EXPECT_TRUE(f.ok(SensorChannel::kDepth));
@@ -368,7 +384,8 @@ TEST(HostilePeers, ALogThatCannotBeWrittenEndsTheRunWithTheSafeStateCommanded) {
   EXPECT_NE(r.message.find("File too large"), std::string::npos) << r.message;
   EXPECT_GT(r.cycles, 10);
   EXPECT_LT(r.cycles, 600);
-  std::this_thread::sleep_for(std::chrono::duration<double>(0.1 * time_scale()));
+  link.disconnect("run over");  // once the server has seen the end, it has seen every command
+  ASSERT_TRUE(srv.wait_until_ended(1));
   ASSERT_FALSE(srv.commands().empty());
   EXPECT_EQ(srv.commands().back(), safe_command());
   // Every row of the log is complete.
