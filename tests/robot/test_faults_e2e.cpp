@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <regex>
 #include <thread>
 
@@ -58,6 +59,28 @@ void send_line(int port, const std::string& line) {
   ASSERT_TRUE(s.valid()) << err;
   ASSERT_EQ(s.send_all(line, monotonic_now() + 1.0), IoStatus::kOk);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
+// The server's clock, read with R,clock, on a connection of its own; NaN if there is no reply
+// within a hang guard.
+double server_time(int port) {
+  std::string err;
+  TcpStream s = TcpStream::connect("127.0.0.1", port, 2.0, err);
+  if (!s.valid() || s.send_all("R,clock,\n", monotonic_now() + 1.0) != IoStatus::kOk) return NAN;
+  LineResult k = LineResult::kNone;
+  std::string_view line;
+  if (s.read_line(k, line, monotonic_now() + 10.0 * time_scale()) != IoStatus::kOk || k != LineResult::kLine)
+    return NAN;
+  return std::strtod(std::string(line).c_str(), nullptr);
+}
+
+// Server time of the last event that ends with `what`: "t=12.340 wall=... <what>"; NaN if none.
+double last_event_time(const std::string& events, const std::string& what) {
+  const std::regex re("t=([0-9.]+) wall=[0-9.]+ " + what);
+  double t = NAN;
+  for (auto it = std::sregex_iterator(events.begin(), events.end(), re); it != std::sregex_iterator(); ++it)
+    t = std::stod((*it)[1].str());
+  return t;
 }
 
 // Server time of the first "fault <kind>" event: "t=12.340 wall=... fault dropout for ...".
@@ -321,7 +344,22 @@ TEST(StopSignal, SigtermEndsTheRunWithTheSafeStateCommandedAndTheLogComplete) {
   EXPECT_EQ(run.wait(60.0 * time_scale()), 143) << read_text(dir + "/run.out");
   EXPECT_NE(read_text(dir + "/run/run.json").find("\"stop_reason\": \"interrupted\""), std::string::npos)
       << read_text(dir + "/run/run.json");
-  std::this_thread::sleep_for(std::chrono::duration<double>(0.3 * time_scale()));
+  // The server handles a connection's lines in order: once it has seen the runtime's connection
+  // close, it has applied the last command, and once its clock is a log period and a step past
+  // that, plant.csv holds a row with it. Both are waited for (hang guards), not a wall time.
+  const double guard = monotonic_now() + 60.0 * time_scale();
+  double t_closed = NAN;
+  while (!std::isfinite(t_closed) && monotonic_now() < guard) {
+    t_closed = last_event_time(read_text(dir + "/sim/events.log"), "client disconnected \\(0 open\\)");
+    if (!std::isfinite(t_closed)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(std::isfinite(t_closed)) << read_text(dir + "/sim/events.log");
+  double t_server = server_time(port);
+  while (!(t_server > t_closed + 0.1 + 0.011) && monotonic_now() < guard) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    t_server = server_time(port);
+  }
+  EXPECT_GT(t_server, t_closed + 0.1 + 0.011) << "the server's clock did not move on";
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(10.0 * time_scale()), 0);
   // And its last logged cycle is the signal failsafe with the safe input
