@@ -21,7 +21,7 @@ option(GLIDETRACK_SANITIZE
 
 # Sanitizers apply to every target below: library, CLI, tests and examples. GCC's and clang's
 # `undefined` leave float-cast-overflow out (a double too large for its integer type), so it is
-# named; any report aborts the process, so a test that triggers one fails.
+# named; any report ends the process, so a test that triggers one fails.
 if(GLIDETRACK_SANITIZE)
   set(GLIDETRACK_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
@@ -111,13 +111,18 @@ if(GLIDETRACK_BUILD_TESTS)
   endforeach()
   # The robot-protocol fuzzer (libFuzzer, ASan, UBSan) as a bounded-time CTest test.
   add_subdirectory(fuzz)
-  # A sanitized build checks that its instrumentation is on: each deliberate defect aborts.
+  # A sanitized build checks that its instrumentation is on: each deliberate defect is reported
+  # by the sanitizer meant to catch it.
   if(GLIDETRACK_SANITIZE)
     add_executable(sanitizer_probe cmake/sanitizer_probe.cpp)
     add_test(NAME sanitize.ProbeWithoutDefectExits0 COMMAND sanitizer_probe none)
+    set(report_float-cast-overflow "runtime error: .* is outside the range of representable values")
+    set(report_signed-overflow "runtime error: signed integer overflow")
+    set(report_heap-buffer-overflow "ERROR: AddressSanitizer: heap-buffer-overflow")
+    set(report_leak "ERROR: LeakSanitizer: detected memory leaks")
     foreach(defect float-cast-overflow signed-overflow heap-buffer-overflow leak)
-      add_test(NAME sanitize.ProbeAbortsOn.${defect} COMMAND sanitizer_probe ${defect})
-      set_tests_properties(sanitize.ProbeAbortsOn.${defect} PROPERTIES WILL_FAIL TRUE)
+      add_test(NAME sanitize.ProbeIsReported.${defect} COMMAND sanitizer_probe ${defect})
+      set_tests_properties(sanitize.ProbeIsReported.${defect} PROPERTIES PASS_REGULAR_EXPRESSION "${report_${defect}}")
     endforeach()
   endif()
   if(NOT CMAKE_CROSSCOMPILING)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Deliberate defects for the self-check of a GLIDETRACK_SANITIZE build (CMakeLists.txt): run
-// with the name of one, the process must abort with a sanitizer report; run with "none", it
-// must exit 0. The checks show that the instrumentation of every target is really on.
+// with the name of one, the sanitizer meant to catch it must report it and end the process; run
+// with "none", it must exit 0. The checks show that the instrumentation is really on.
 #include <climits>
 #include <cstring>
 

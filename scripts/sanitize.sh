@@ -3,8 +3,9 @@
 # Builds glidetrack with GLIDETRACK_SANITIZE=ON (AddressSanitizer with LeakSanitizer,
 # UndefinedBehaviorSanitizer and float-cast-overflow) in ./build-sanitize, with clang when it is
 # installed (scripts/setup.sh installs it) and the default compiler otherwise, then runs the
-# whole native test suite under it. Any sanitizer report aborts the process under test, so the
-# test fails. Left out here: the protocol fuzzer (fuzz.*), which runs under the same sanitizers
+# whole native test suite under it. Any sanitizer report ends the process under test with exit
+# code 70, which no glidetrack command uses, so the test fails, also where it expects a command
+# to exit 1. Left out here: the protocol fuzzer (fuzz.*), which runs under the same sanitizers
 # in the normal build, and the install tests (install.*), which build a consumer project with
 # the plain compiler against the installed library: instrumented, it needs the sanitizer
 # runtimes, and its debug information names the source tree. Both run in the normal build.
@@ -25,8 +26,8 @@ cmake -S . -B "$build" -G Ninja "${compiler_args[@]}" -DCMAKE_BUILD_TYPE=RelWith
 cmake --build "$build" --parallel "$(nproc)"
 built=$(date +%s)
 echo "sanitize: built after $(( built - start )) s"
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:exitcode=70:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=70}"
 # The instrumented code runs a few times slower; the wall-clock bounds of the real-time robot
 # tests are scaled as for emulation.
 export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-2}"
