@@ -19,13 +19,18 @@ option(GLIDETRACK_SANITIZE
   "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, float-cast-overflow included (scripts/sanitize.sh)"
   OFF)
 
-# Sanitizers apply to every target below: library, CLI, tests and examples. GCC's and clang's
-# `undefined` leave float-cast-overflow out (a double too large for its integer type), so it is
-# named; any report ends the process, so a test that triggers one fails.
+# Sanitizers apply to every target below: library, CLI, tests and examples. GCC's `undefined`
+# leaves float-cast-overflow out (a double too large for its integer type; clang's includes it),
+# so it is named; any report ends the process, so a test that triggers one fails. Line tables
+# are enough for the reports' stack traces and compile faster than full debug information.
 if(GLIDETRACK_SANITIZE)
   set(GLIDETRACK_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
-  add_compile_options(${GLIDETRACK_SANITIZER_FLAGS} -g)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(${GLIDETRACK_SANITIZER_FLAGS} -gline-tables-only)
+  else()
+    add_compile_options(${GLIDETRACK_SANITIZER_FLAGS} -g1)
+  endif()
   add_link_options(${GLIDETRACK_SANITIZER_FLAGS})
 endif()
 
