@@ -31,7 +31,7 @@ built=$(date +%s)
 echo "sanitize: built after $(( built - start )) s"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:exitcode=70:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=70}"
-# The instrumented code runs 10 to 30 times slower; the wall-clock hang guards of the robot
+# The instrumented code runs 15 to 30 times slower; the wall-clock hang guards of the robot
 # tests are scaled as for emulation.
 export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-2}"
 ctest_args=(--test-dir "$build" --output-on-failure --parallel "$(nproc)"

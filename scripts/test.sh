@@ -4,17 +4,26 @@
 #   1. the native suite (with the bounded-time protocol fuzzer);
 #   2. the stepped-clock end-to-end robot tests 5 times under load: two CPU-bound processes
 #      pinned to the same core (scripts/e2e_under_load.sh);
-#   3. the native suite again under AddressSanitizer and UndefinedBehaviorSanitizer
-#      (scripts/sanitize.sh);
+#   3. the unit tests again under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
+#      with float-cast-overflow (scripts/sanitize.sh);
 #   4. the aarch64 cross build with its tests under qemu-user (scripts/cross_aarch64.sh), and
 #      the end-to-end robot tests 5 times under load there too.
-# Under the sanitizers and under emulation the study-level integration tests, which the native
-# run has just passed and which take minutes there, are left out: they run the code of the unit
-# tests on whole studies. Under emulation so is the run of every documented plot example
-# (Python draws those figures, whatever the architecture of the CLI). Every unit test and the
-# runtime-against-simulator tests run; `bash scripts/sanitize.sh` alone runs the whole suite
-# sanitized. GLIDETRACK_SKIP_LOAD=1, GLIDETRACK_SKIP_SANITIZE=1 and GLIDETRACK_SKIP_AARCH64=1
-# leave out steps 2, 3 and 4.
+# The sanitized run (step 3) covers every test of the native suite except: the study-level
+# tests, which fly whole studies (PaperStudy.*, ExperimentStudy.ProposedHasTheLowest...,
+# ErrorBudget.TheOutputFeedbackLoopMeetsItsTargets, IdentifyCli.SyntheticStudy...,
+# Identifiability.ReportedStandardErrorsAreCalibrated, Plant.FliesEveryRunOfThePaperStudy...);
+# the plot tests (PlotFixture.*), whose work is Python's; and, in any sanitized run, the
+# fuzzers, which run sanitized in step 1, and the install and package tests. The study-level
+# tests run the unit-tested code on whole studies, have passed natively in step 1, and would
+# take most of the sanitized run's time (15 to 30 times their native time; README, "Tests").
+# So every unit test runs sanitized, with the hostile-input corpus, the robot runtime against
+# hostile peers and the two-process robot runs, and the controller property test with 10^4
+# states per preset instead of 10^5 (GLIDETRACK_TEST_PROPERTY_STATES).
+# Under emulation (step 4) the study-level tests but the plant's are left out too, and so is
+# the run of every documented plot example (Python draws those figures, whatever the
+# architecture of the CLI). `bash scripts/sanitize.sh` alone runs all but the fuzzers, install
+# and package tests sanitized, at full counts. GLIDETRACK_SKIP_LOAD=1, GLIDETRACK_SKIP_SANITIZE=1
+# and GLIDETRACK_SKIP_AARCH64=1 leave out steps 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -24,7 +33,8 @@ if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
   E2E_TARGETS=native bash scripts/e2e_under_load.sh
 fi
 if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
-  SANITIZE_TEST_EXCLUDE="${SANITIZE_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.ProposedHasTheLowest|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated}" \
+  GLIDETRACK_TEST_PROPERTY_STATES="${GLIDETRACK_TEST_PROPERTY_STATES:-10000}" \
+  SANITIZE_TEST_EXCLUDE="${SANITIZE_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.ProposedHasTheLowest|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|Plant\.FliesEveryRunOfThePaperStudy|PlotFixture\.}" \
     bash scripts/sanitize.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then

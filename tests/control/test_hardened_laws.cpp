@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <ostream>
 #include <limits>
 #include <random>
@@ -20,7 +21,14 @@
 namespace glidetrack {
 namespace {
 
-constexpr int kStatesPerPreset = 100000;
+// 10^5 states per preset. GLIDETRACK_TEST_PROPERTY_STATES sets another count: the sanitized run
+// of the test command takes 10^4, which still draws every kind of absurd input thousands of
+// times, at a tenth of the cost, which the instrumentation raises about thirtyfold.
+int states_per_preset() {
+  const char* s = std::getenv("GLIDETRACK_TEST_PROPERTY_STATES");
+  const long n = s ? std::strtol(s, nullptr, 10) : 0;
+  return n > 0 && n <= 10000000 ? static_cast<int>(n) : 100000;
+}
 constexpr double kHalfPi = 1.57079632679489661923;
 
 struct PresetCase {
@@ -104,7 +112,8 @@ TEST_P(HardenedLaws, EveryCommandIsFiniteAndWithinRangeForAnyFiniteInput) {
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   int bad = 0;
-  for (int k = 0; k < kStatesPerPreset; ++k) {
+  const int states = states_per_preset();
+  for (int k = 0; k < states; ++k) {
     // Given any finite estimate, reference sample and achieved inputs
     const State x = random_state(rng);
     const ReferenceSample ref = random_reference(rng);
