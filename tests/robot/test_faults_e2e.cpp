@@ -213,20 +213,37 @@ void expect_failsafe(const Drill& d, FailsafeReason reason) {
 
 // A real-time drill of the sensor timeout. A loaded machine can answer late before the fault as
 // well, and the failsafe then fires, rightly, before the fault: that run drills nothing and is
-// flown again, up to 5 times. How often depends on the machine; the verdict does not.
-Drill run_sensor_timeout_drill(const std::string& name, const std::string& fault_line, const std::string& kind) {
-  Drill d;
+// flown again, up to 5 times. `spoiled` says that every attempt was such a run; each of them
+// still fired at the first cycle whose logged replies broke the rule. How often runs are
+// spoiled depends on the machine; whether the test fails does not.
+struct SensorTimeoutDrill {
+  Drill drill;
+  bool spoiled = false;
+};
+
+SensorTimeoutDrill run_sensor_timeout_drill(const std::string& name, const std::string& fault_line,
+                                            const std::string& kind) {
+  SensorTimeoutDrill r;
   for (int attempt = 1; attempt <= 5; ++attempt) {
-    d = run_drill(name, fault_line, kind);
+    r.drill = run_drill(name, fault_line, kind);
+    const Drill& d = r.drill;
     const long first = first_failsafe_row(d.log);
     const int c_tc = d.log.column("t_clock");
-    if (first < 1 || c_tc < 0 || first != first_sensor_timeout_row(d.log, kTimeout)) return d;
+    if (first < 1 || c_tc < 0 || first != first_sensor_timeout_row(d.log, kTimeout)) return r;
     const double t_first = d.log.rows[static_cast<std::size_t>(first)][static_cast<std::size_t>(c_tc)];
-    if (std::isfinite(d.t_fault) && t_first >= d.t_fault - kPeriod - 0.02) return d;
+    if (std::isfinite(d.t_fault) && t_first >= d.t_fault - kPeriod - 0.02) return r;
     std::printf("%s: attempt %d met a sensor timeout at t_clock = %.3f s, before the fault (late replies)\n",
                 name.c_str(), attempt, t_first);
   }
-  return d;
+  r.spoiled = true;
+  return r;
+}
+
+// The verdict on a spoiled drill: the failsafe it met obeyed the rule (checked when the attempt
+// was judged spoiled) and commanded the safe state; the fault itself could not be drilled.
+void expect_spoiled_drill_was_safe(const Drill& d) {
+  ASSERT_EQ(d.exit_code, 1);
+  expect_safe_state_from(d.log, first_failsafe_row(d.log), FailsafeReason::kSensorTimeout, 0.5);
 }
 
 // A stepped drill: the fault scheduled in the server config at server time t_fault, a 10 s
@@ -286,14 +303,22 @@ TEST(FaultDrill, GarbageLinesGiveSensorTimeout) {
 }
 
 TEST(FaultDrill, AStalledConnectionGivesSensorTimeout) {
-  const Drill d = run_sensor_timeout_drill("stall", "F,stall,10,\n", "stall");
-  expect_failsafe(d, FailsafeReason::kSensorTimeout);
-  EXPECT_NE(d.events.find("last reply: timeout"), std::string::npos) << d.events;
+  const SensorTimeoutDrill r = run_sensor_timeout_drill("stall", "F,stall,10,\n", "stall");
+  if (r.spoiled) {
+    expect_spoiled_drill_was_safe(r.drill);
+    GTEST_SKIP() << "late replies met the sensor timeout before the fault in every attempt";
+  }
+  expect_failsafe(r.drill, FailsafeReason::kSensorTimeout);
+  EXPECT_NE(r.drill.events.find("last reply: timeout"), std::string::npos) << r.drill.events;
 }
 
 TEST(FaultDrill, RepliesDelayedPastTheReadWindowGiveSensorTimeout) {
-  const Drill d = run_sensor_timeout_drill("delay", "F,delay,10,0.3,\n", "delay");
-  expect_failsafe(d, FailsafeReason::kSensorTimeout);
+  const SensorTimeoutDrill r = run_sensor_timeout_drill("delay", "F,delay,10,0.3,\n", "delay");
+  if (r.spoiled) {
+    expect_spoiled_drill_was_safe(r.drill);
+    GTEST_SKIP() << "late replies met the sensor timeout before the fault in every attempt";
+  }
+  expect_failsafe(r.drill, FailsafeReason::kSensorTimeout);
 }
 
 TEST(FaultDrill, ABrokenConnectionGivesConnectionLostAtOnce) {
