@@ -41,6 +41,14 @@ void validate(const BacksteppingConfig& c) {
   if (!(std::isfinite(gp.k_t) && gp.k_t >= 0.0 && std::isfinite(gp.k_i) && gp.k_i >= 0.0 && gp.max_ratio > 0.0 &&
         gp.max_ratio < 1.0 && std::isfinite(gp.fold_margin) && gp.fold_margin >= 0.0))
     throw std::invalid_argument("glide-path gains need k_t, k_i >= 0, max_ratio in (0, 1), fold_margin >= 0");
+  if (!(std::isfinite(gp.depth_allowance) && gp.depth_allowance >= 0.0 && std::isfinite(gp.depth_return) &&
+        gp.depth_return > 0.0))
+    throw std::invalid_argument("the sink-rate governor needs depth_allowance >= 0 and depth_return > 0");
+  const CurrentObserverGains& co = c.current_observer;
+  if (!(std::isfinite(co.time_constant) && co.time_constant >= 0.0 && std::isfinite(co.max_speed) && co.max_speed > 0.0))
+    throw std::invalid_argument("the current observer needs time_constant >= 0 and max_speed > 0");
+  if (co.active() && c.yaw != YawChannel::kTurnRate)
+    throw std::invalid_argument("the current observer needs the turn-rate yaw channel");
   if (!(ig.depth < g.k1 * g.k_z))
     throw std::invalid_argument("the depth integral gain must be below k1 * k_z, or the depth loop is unstable");
   if (ig.cross_track > 0.0 && c.yaw != YawChannel::kTurnRate)
@@ -53,6 +61,7 @@ namespace {
 constexpr double kGlideAlphaMax = 0.6;   // [rad]: the steady-glide solver's default search range
 constexpr double kRefSpeedFloor = 1e-3;  // [m/s]: below this the reference has no horizontal direction
 constexpr double kGlideSpeedFloor = 0.01;  // [m/s]: below this the glide-path shift is 0
+constexpr double kSteepest = 1.1344640137963142;  // 65 degrees: the steepest glide asked for
 
 // Unit horizontal direction of the reference and its rate (zero where the reference has no
 // horizontal motion).
@@ -186,12 +195,22 @@ double BacksteppingController::turn_rate_delta(const Vector12& x, const Referenc
     Eigen::Vector2d t_hat, t_hat_dot;
     track_direction(ref, t_hat, t_hat_dot);
     const Eigen::Vector2d n_hat(-t_hat[1], t_hat[0]), n_hat_dot(-t_hat_dot[1], t_hat_dot[0]);
-    const Eigen::Vector2d p_dot = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1)).head<2>();
+    const Eigen::Vector2d water_dir = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1)).head<2>();
+    const Eigen::Vector2d p_dot = water_dir + integral_.current;
     const Eigen::Vector2d e = ref.P.head<2>() + g.lookahead * t_hat + sigma_n * n_hat - x.head<2>();
     const Eigen::Vector2d e_dot = ref.P_dot.head<2>() + g.lookahead * t_hat_dot + sigma_n * n_hat_dot - p_dot;
     const double r2 = e.squaredNorm();
     if (r2 > config_.errors.eps0 * config_.errors.eps0) {
-      e_psi = wrap_angle(std::atan2(e[1], e[0]) - x[kPsi]);
+      // With the current observer: the heading whose water-relative velocity, with the observed
+      // current, moves over ground towards the aim point (the crab angle, taken at no less than
+      // the reference's speed, so that it stays small through a slow turn).
+      double crab = 0.0;
+      if (config_.current_observer.active()) {
+        const Eigen::Vector2d d = e / std::sqrt(r2), n(-d[1], d[0]);
+        const double U = std::max(water_dir.norm(), ref.P_dot.head<2>().norm());
+        if (U > g.v_min) crab = std::asin(std::clamp(integral_.current.dot(n) / U, -0.5, 0.5));
+      }
+      e_psi = wrap_angle(std::atan2(e[1], e[0]) - crab - x[kPsi]);
       eta_dot = (e[0] * e_dot[1] - e[1] * e_dot[0]) / r2;
     }
   }
@@ -217,8 +236,14 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
   const IntegralGains& ig = config_.integral;
   // Glide-path scheduling shifts the pitch reference (held constant over the differentiation:
   // it moves with the along-track error, which is slow; docs/control.md).
+  if (config_.current_observer.active()) observe_current(x.x, ctx.period);
   ReferenceSample r = ref;
-  if (config_.glide_path.active()) r.P[3] += glide_path_offset(x.x, ref);
+  if (config_.glide_path.active()) {
+    govern_depth(x.x, ref, ctx.period);
+    r.P[2] += integral_.depth_offset;
+    r.P_dot[2] += integral_.depth_offset_rate;
+    r.P[3] += glide_path_offset(x.x, r);
+  }
   last_ = error_dynamics(model_, x.x, r, config_.errors, options);
   const ErrorDynamics& ed = last_;
   const BacksteppingGains& k = config_.gains;
@@ -261,9 +286,57 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
     r_c_ = v_c_ = G_ = tail_f_ = 0.0;
   }
   if (!(std::isfinite(integral_.sigma_z) && std::isfinite(integral_.sigma_n) && std::isfinite(integral_.sigma_t) &&
-        std::isfinite(integral_.pitch_offset)))
+        std::isfinite(integral_.pitch_offset) && std::isfinite(integral_.depth_offset)))
     integral_ = IntegralState{};
   return cmd;
+}
+
+double BacksteppingController::speed_ratio(const Vector12& x, const ReferenceSample& ref) const {
+  const GlidePathGains& gp = config_.glide_path;
+  Eigen::Vector2d t_hat, t_hat_dot;
+  track_direction(ref, t_hat, t_hat_dot);
+  const double e_t = (ref.P.head<2>() - x.head<2>()).dot(t_hat);
+  // The water-relative speed along the track that gives the reference's ground speed.
+  const double u_ref = ref.P_dot.head<2>().norm();
+  const double feedforward = u_ref > kRefSpeedFloor ? -integral_.current.dot(t_hat) / u_ref : 0.0;
+  return std::clamp(gp.k_t * e_t + integral_.sigma_t + feedforward, -gp.max_ratio, gp.max_ratio);
+}
+
+void BacksteppingController::observe_current(const Vector12& x, double dt) {
+  IntegralState& s = integral_;
+  const CurrentObserverGains& g = config_.current_observer;
+  const Eigen::Vector2d p = x.head<2>();
+  if (s.last_period > 0.0) {
+    const Eigen::Vector2d ground = (p - s.last_position) / s.last_period;
+    const Eigen::Vector2d water = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1)).head<2>();
+    Eigen::Vector2d c = s.current + (1.0 - std::exp(-s.last_period / g.time_constant)) * (ground - water - s.current);
+    if (!c.allFinite()) c.setZero();
+    if (c.norm() > g.max_speed) c *= g.max_speed / c.norm();
+    s.current = c;
+  }
+  s.last_position = p;
+  s.last_period = std::isfinite(dt) && dt > 0.0 ? dt : 0.0;
+}
+
+void BacksteppingController::govern_depth(const Vector12& x, const ReferenceSample& ref, double dt) {
+  const GlidePathGains& gp = config_.glide_path;
+  IntegralState& s = integral_;
+  const double u_ref = ref.P_dot.head<2>().norm();
+  const double w_ref = ref.P_dot[2];
+  const double ratio = speed_ratio(x, ref);
+  if (!(gp.depth_allowance > 0.0 && dt > 0.0 && u_ref > kRefSpeedFloor && std::isfinite(w_ref) &&
+        std::isfinite(ratio))) {
+    s.depth_offset_rate = 0.0;
+    return;
+  }
+  if (std::abs(w_ref) > 1e-6) s.sink_sign = w_ref > 0.0 ? 1.0 : -1.0;
+  // The sink rate at which the wanted horizontal speed is the model's shallowest glide.
+  const double w_need = u_ref * (1.0 + ratio) * std::tan(gamma_min_);
+  const double extra = s.sink_sign * std::max(0.0, w_need - std::abs(w_ref));
+  const double next = std::clamp(s.depth_offset + (extra - s.depth_offset / gp.depth_return) * dt,
+                                 -gp.depth_allowance, gp.depth_allowance);
+  s.depth_offset_rate = (next - s.depth_offset) / dt;
+  s.depth_offset = next;
 }
 
 double BacksteppingController::glide_path_offset(const Vector12& x, const ReferenceSample& ref) {
@@ -272,15 +345,11 @@ double BacksteppingController::glide_path_offset(const Vector12& x, const Refere
   const double w_ref = ref.P_dot[2];  // sink rate [m/s], > 0 descending
   integral_.pitch_offset = 0.0;
   if (!(u_ref > kRefSpeedFloor && std::isfinite(w_ref))) return 0.0;
-  Eigen::Vector2d t_hat, t_hat_dot;
-  track_direction(ref, t_hat, t_hat_dot);
-  const double e_t = (ref.P.head<2>() - x.head<2>()).dot(t_hat);
-  const double ratio = std::clamp(gp.k_t * e_t + integral_.sigma_t, -gp.max_ratio, gp.max_ratio);
+  const double ratio = speed_ratio(x, ref);
   if (!std::isfinite(ratio)) return 0.0;
   // Glide angles (< 0 descending) of the reference and of the wanted glide, kept between the
   // model's shallowest glide (with margin) and 65 degrees: steeper glides leave the pitch too
   // little room below the Euler-angle limit once xi adds its share.
-  constexpr double kSteepest = 1.1344640137963142;  // 65 degrees
   const double g_lo = std::min(gamma_min_ * (1.0 + gp.fold_margin), kSteepest);
   auto held = [&](double u) {
     const double g = std::atan2(-w_ref, u);

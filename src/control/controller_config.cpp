@@ -97,7 +97,7 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
     node.finish();
     return spec;
   }
-  node.allow_keys({"type", "law", "yaw", "c", "gains", "sideslip", "turn_rate", "integral", "glide_path",
+  node.allow_keys({"type", "law", "yaw", "c", "gains", "sideslip", "turn_rate", "integral", "glide_path", "current_observer",
                    "regularisation"});
   spec.type = ControllerSpec::Type::kBackstepping;
   BacksteppingConfig& c = spec.backstepping;
@@ -149,12 +149,23 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
   }
   if (node.has("glide_path")) {
     const ConfigNode n = node.at("glide_path");
-    n.allow_keys({"k_t", "k_i", "max_ratio", "fold_margin"});
+    n.allow_keys({"k_t", "k_i", "max_ratio", "fold_margin", "depth_allowance", "depth_return"});
     GlidePathGains& gp = c.glide_path;
     gp.k_t = n.get_non_negative("k_t");
     gp.k_i = n.get_non_negative("k_i");
     gp.max_ratio = n.get_double("max_ratio", 1e-6, 0.99);
     gp.fold_margin = n.get_double("fold_margin", 0.0, 10.0);
+    if (n.has("depth_allowance")) gp.depth_allowance = n.get_non_negative("depth_allowance");
+    if (n.has("depth_return")) gp.depth_return = n.get_double("depth_return", 1e-3, 1e6);
+    n.finish();
+  }
+  if (node.has("current_observer")) {
+    const ConfigNode n = node.at("current_observer");
+    n.allow_keys({"time_constant", "max_speed"});
+    c.current_observer.time_constant = n.get_non_negative("time_constant");
+    if (n.has("max_speed")) c.current_observer.max_speed = n.get_positive("max_speed");
+    if (c.current_observer.active() && c.yaw != YawChannel::kTurnRate)
+      n.at("time_constant").fail("expected time_constant: 0 with yaw: " + yaw + " (the observer steers the turn-rate channel)");
     n.finish();
   }
   read_regularisation(node, c.errors);

@@ -173,3 +173,184 @@ TEST(GlidePath, PresetKeysAreReadAndCheckedAgainstTheInnerLoop) {
   const std::string ratio = std::string(kPreset) + "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 1.0, fold_margin: 0.3}\n";
   EXPECT_THROW(read(ratio, {"r"}), ConfigError);
 }
+
+namespace {
+
+// A reference that moves horizontally at u [m/s] along x and sinks at w [m/s].
+ReferenceSample level_track(double t, double u, double w) {
+  ReferenceSample r;
+  r.P << u * t, 0.0, 1.0 + w * t, -0.3;
+  r.P_dot << u, 0.0, w, 0.0;
+  r.P_ddot.setZero();
+  return r;
+}
+
+State on_track(const ReferenceSample& r, double along) {
+  State s;
+  s.x.setZero();
+  s.x[kX] = r.P[0] + along;
+  s.x[kZ] = r.P[2];
+  s.x[kTheta] = r.P[3];
+  s.x[kV1] = 0.04;
+  return s;
+}
+
+BacksteppingConfig governed(double allowance) {
+  BacksteppingConfig k = scheduled(0.5);
+  k.glide_path.depth_allowance = allowance;
+  k.glide_path.depth_return = 30.0;
+  return k;
+}
+
+}  // namespace
+
+TEST(SinkRateGovernor, SinksFasterWhereTheReferenceIsFlatterThanTheShallowestGlide) {
+  // Given a reference that moves at 3 cm/s and sinks at 2 mm/s, far flatter than the model's
+  // shallowest glide (32.9 degrees), and a robot on it
+  const GliderModel model(miniglider_params());
+  const ControlContext ctx{Input{0.003, 0.0, 0.0}, 0.1};
+  BacksteppingController c(model, governed(0.1));
+  for (int i = 0; i < 3000; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.03, 0.002);
+    c.compute(on_track(r, 0.0), r, 0.1 * i, ctx);
+  }
+  // Then the depth reference has moved down, towards the depth at which the offset's rate
+  // u tan(gamma_min) - w balances its return, and within the allowance
+  const double gamma_min = shallowest_glide_angle(model.params().hydro, 0.6);
+  const double balance = 30.0 * (0.03 * std::tan(gamma_min) - 0.002);
+  EXPECT_GT(c.integrators().depth_offset, 0.0);
+  EXPECT_NEAR(c.integrators().depth_offset, std::min(balance, 0.1), 1e-9);
+  // And on a climbing reference it moves up
+  BacksteppingController up(model, governed(0.1));
+  for (int i = 0; i < 20; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.03, -0.002);
+    up.compute(on_track(r, 0.0), r, 0.1 * i, ctx);
+  }
+  EXPECT_LT(up.integrators().depth_offset, 0.0);
+  EXPECT_LT(up.integrators().depth_offset_rate, 0.0);
+}
+
+TEST(SinkRateGovernor, LeavesAFlyableReferenceAndAZeroAllowanceAlone) {
+  // Given a reference steeper than the shallowest glide (3 cm/s along, 4 cm/s down: 53 degrees)
+  const GliderModel model(miniglider_params());
+  const ControlContext ctx{Input{0.003, 0.0, 0.0}, 0.1};
+  BacksteppingController steep(model, governed(0.1)), none(model, governed(0.0)), plain(model, scheduled(0.5));
+  for (int i = 0; i < 500; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.03, 0.04);
+    steep.compute(on_track(r, 0.0), r, 0.1 * i, ctx);
+  }
+  // Then, on the track, the governor does not move the depth reference
+  EXPECT_EQ(steep.integrators().depth_offset, 0.0);
+  // And with depth_allowance 0 the law is the one without the governor, command for command
+  for (int i = 0; i < 500; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.03, 0.002);
+    const State s = on_track(r, 0.2 * std::sin(0.01 * i));
+    const Input a = none.compute(s, r, 0.1 * i, ctx), b = plain.compute(s, r, 0.1 * i, ctx);
+    EXPECT_EQ(a.m0, b.m0);
+    EXPECT_EQ(a.rp1, b.rp1);
+    EXPECT_EQ(a.delta, b.delta);
+  }
+  EXPECT_EQ(none.integrators().depth_offset, 0.0);
+}
+
+TEST(SinkRateGovernor, StaysWithinTheAllowanceAndResets) {
+  // Given a robot held far behind a nearly level reference for a long time
+  const GliderModel model(miniglider_params());
+  const ControlContext ctx{Input{0.003, 0.0, 0.0}, 0.1};
+  BacksteppingConfig k = governed(0.25);
+  k.glide_path.depth_return = 1e5;  // almost no return
+  BacksteppingController c(model, k);
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.05, 0.001);
+    c.compute(on_track(r, -20.0), r, 0.1 * i, ctx);
+    worst = std::max(worst, std::abs(c.integrators().depth_offset));
+  }
+  // Then the moved depth reaches the allowance and never passes it
+  EXPECT_DOUBLE_EQ(worst, 0.25);
+  EXPECT_DOUBLE_EQ(c.integrators().depth_offset, 0.25);
+  c.reset();
+  EXPECT_EQ(c.integrators().depth_offset, 0.0);
+}
+
+TEST(CurrentObserver, ConvergesToASteadyCurrentAndBoundsItsEstimate) {
+  // Given a robot gliding at 4 cm/s through the water, heading 30 degrees, carried by a
+  // current of (3, -5) mm/s
+  const GliderModel model(miniglider_params());
+  BacksteppingConfig k = scheduled(0.5);
+  k.current_observer.time_constant = 20.0;
+  BacksteppingController c(model, k);
+  const ControlContext ctx{Input{0.003, 0.0, 0.0}, 0.1};
+  const Eigen::Vector2d current(0.003, -0.005);
+  State s;
+  s.x.setZero();
+  s.x[kPsi] = kPi / 6.0;
+  s.x[kV1] = 0.04;
+  const Eigen::Vector2d ground = 0.04 * Eigen::Vector2d(std::cos(kPi / 6.0), std::sin(kPi / 6.0)) + current;
+  for (int i = 0; i < 2000; ++i) {
+    s.x.head<2>() = ground * 0.1 * i;
+    const ReferenceSample r = level_track(0.1 * i, 0.04, 0.03);
+    c.compute(s, r, 0.1 * i, ctx);
+  }
+  // Then after ten time constants the observed current is the true one
+  EXPECT_NEAR((c.integrators().current - current).norm(), 0.0, 1e-6);
+  // And a position jump (a tag fix after dead reckoning) moves it by at most max_speed
+  s.x[kX] += 100.0;
+  c.compute(s, level_track(200.0, 0.04, 0.03), 200.0, ctx);
+  EXPECT_LE(c.integrators().current.norm(), k.current_observer.max_speed + 1e-15);
+}
+
+TEST(CurrentObserver, HeadsUpstreamOfACrossCurrent) {
+  // Given a robot heading along a track that runs along +x, carried off it towards -y by a
+  // current of 1 cm/s, seen by two controllers that differ by the current observer only
+  const GliderModel model(miniglider_params());
+  BacksteppingConfig k = scheduled(0.5);
+  k.turn_rate.tail_filter = 0.0;
+  BacksteppingConfig with = k;
+  with.current_observer.time_constant = 1.0;
+  BacksteppingController a(model, k), b(model, with);
+  const ControlContext ctx{Input{0.003, 0.0, 0.0}, 0.1};
+  Input ua, ub;
+  for (int i = 0; i < 200; ++i) {
+    const ReferenceSample r = level_track(0.1 * i, 0.04, 0.03);
+    State s = on_track(r, 0.0);
+    s.x[kY] = -0.01 * 0.1 * i;
+    ua = a.compute(s, r, 0.1 * i, ctx);
+    ub = b.compute(s, r, 0.1 * i, ctx);
+  }
+  // Then both steer back towards the track (delta < 0 turns to +psi, control.Pid.SignsFollowTheModel),
+  // and the one that knows the current turns its nose further into it: the crab angle
+  EXPECT_LT(ua.delta, 0.0);
+  EXPECT_NEAR(b.integrators().current.y(), -0.01, 1e-6);
+  EXPECT_LT(ub.delta, ua.delta);
+}
+
+TEST(SinkRateGovernor, PresetKeysAreReadAndChecked) {
+  // Given a preset with the governor and the current observer
+  const std::string good = std::string(kPreset) +
+                           "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 0.5, fold_margin: 0.3, depth_allowance: 0.2, "
+                           "depth_return: 45}\n"
+                           "    current_observer: {time_constant: 25, max_speed: 0.05}\n";
+  const BacksteppingConfig c = read(good, {"r"}).front().backstepping;
+  EXPECT_EQ(c.glide_path.depth_allowance, 0.2);
+  EXPECT_EQ(c.glide_path.depth_return, 45.0);
+  EXPECT_EQ(c.current_observer.time_constant, 25.0);
+  EXPECT_EQ(c.current_observer.max_speed, 0.05);
+  // When the allowance is negative, then the reader names the key and its line
+  const std::string negative = std::string(kPreset) +
+                               "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 0.5, fold_margin: 0.3, "
+                               "depth_allowance: -0.1}\n";
+  try {
+    read(negative, {"r"});
+    FAIL() << "a negative depth allowance was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("presets.yaml:9"), std::string::npos) << what;
+    EXPECT_NE(what.find("controllers.r.glide_path.depth_allowance"), std::string::npos) << what;
+  }
+  // And the observer is refused on a yaw channel it does not steer
+  const std::string sideslip = std::string(kPreset).replace(std::string(kPreset).find("yaw: turn_rate"), 14,
+                                                             "yaw: sideslip") +
+                               "    current_observer: {time_constant: 25}\n";
+  EXPECT_THROW(read(sideslip, {"r"}), ConfigError);
+}

@@ -94,6 +94,12 @@ struct GlidePathGains {
   /// Glide angles stay this share steeper than the model's shallowest (best lift-to-drag)
   /// glide, so a plant whose polar is worse than the model's is not asked for one past its own.
   double fold_margin = 0.3;
+  /// Sink-rate governor (docs/control.md, "Sink-rate governor"): where the horizontal speed
+  /// the speed ratio asks for needs, at the reference's sink rate, a glide flatter than the
+  /// model's shallowest, the depth reference is moved by up to this much [m], >= 0 (0: off),
+  /// so the glider keeps pace along the track at the cost of a depth error.
+  double depth_allowance = 0.0;
+  double depth_return = 30.0;  ///< time constant [s] > 0 with which the moved depth returns
   bool active() const { return k_t > 0.0 || k_i > 0.0; }
 };
 
@@ -112,15 +118,33 @@ struct IntegralGains {
   double cross_max = 1.0;  ///< bound on sigma_n [m], > 0
   /// The integrators hold below this speed, where the glide has no authority [m/s], > 0.
   double v_min = 0.005;
+
   bool active() const { return depth > 0.0 || cross_track > 0.0; }
 };
 
-/// Integrator states of IntegralGains and GlidePathGains.
+/// Current observer of the recommended design (docs/control.md, "Current observer"): a
+/// low-pass filter on the difference between the ground velocity, from successive positions,
+/// and the water-relative velocity R v. The turn-rate channel then steers the course, not the
+/// heading, and glide-path scheduling asks for the water-relative speed that gives the
+/// reference's ground speed. Only with the turn-rate yaw channel.
+struct CurrentObserverGains {
+  double time_constant = 0.0;  ///< [s], >= 0; 0: off
+  double max_speed = 0.1;      ///< bound on the observed current [m/s], > 0
+  bool active() const { return time_constant > 0.0; }
+};
+
+/// Integrator states of IntegralGains, GlidePathGains and CurrentObserverGains.
 struct IntegralState {
   double sigma_z = 0.0;       ///< [m s]
   double sigma_n = 0.0;       ///< aim-point shift across the track [m]
   double sigma_t = 0.0;       ///< integral part of the horizontal-speed ratio [1]
   double pitch_offset = 0.0;  ///< last shift of the pitch reference [rad] (for logs and tests)
+  double depth_offset = 0.0;  ///< depth reference moved by the sink-rate governor [m]
+  double depth_offset_rate = 0.0;  ///< its rate [m/s]
+  double sink_sign = 1.0;     ///< sense of the reference's last non-zero sink rate
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();   ///< observed horizontal current [m/s]
+  Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
+  double last_period = 0.0;   ///< time since last_position [s]; 0 before the first update
 };
 
 enum class BacksteppingLaw { kSimplified, kFull };
@@ -136,6 +160,7 @@ struct BacksteppingConfig {
   TurnRateYawGains turn_rate;
   IntegralGains integral;
   GlidePathGains glide_path;
+  CurrentObserverGains current_observer;
   ActuatorLimits limits = ActuatorLimits::paper();  ///< known to the law as inputs
 };
 
@@ -162,6 +187,9 @@ class BacksteppingController final : public Controller {
   double sideslip_delta(const Vector12& x, const ErrorDynamics& ed, const ControlContext& ctx);
   double turn_rate_delta(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed,
                          const ControlContext& ctx);
+  double speed_ratio(const Vector12& x, const ReferenceSample& ref) const;
+  void observe_current(const Vector12& x, double dt);
+  void govern_depth(const Vector12& x, const ReferenceSample& ref, double dt);
   double glide_path_offset(const Vector12& x, const ReferenceSample& ref);
   void advance_integrators(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed, const Input& cmd,
                            const ControlContext& ctx);
