@@ -64,7 +64,8 @@ void BM_ProposedUpdate_FullTurnRate(benchmark::State& st) {
 }
 BENCHMARK(BM_ProposedUpdate_FullTurnRate);
 
-// The recommended design: the turn-rate law plus glide-path scheduling and the integrators.
+// The recommended design: the turn-rate law plus glide-path scheduling, the sink-rate governor,
+// the integrators and the current observer.
 void BM_RecommendedUpdate(benchmark::State& st) {
   const GliderModel model(miniglider_params());
   BacksteppingConfig k = proposed_config(BacksteppingLaw::kFull, YawChannel::kTurnRate);
@@ -72,7 +73,9 @@ void BM_RecommendedUpdate(benchmark::State& st) {
   k.glide_path.k_i = 0.01;
   k.glide_path.max_ratio = 0.4;
   k.glide_path.fold_margin = 0.5;
+  k.glide_path.depth_allowance = 0.1;
   k.integral.cross_track = 0.01;
+  k.current_observer.time_constant = 30.0;
   BacksteppingController c(model, k);
   run_update(st, c);
 }

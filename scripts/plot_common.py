@@ -33,7 +33,7 @@ CONTROLLERS = {
     "proposed": ("proposed", "proposed backstepping", "tab:blue"),
     "baseline": ("baseline", "baseline backstepping", "tab:orange"),
     "pid": ("PID", "PID", "tab:green"),
-    "recommended": ("recommended", "recommended (glide-path scheduling)", "tab:red"),
+    "recommended": ("recommended", "recommended design", "tab:red"),
 }
 
 # Trajectory key of the shipped studies -> the reference's name in the paper.

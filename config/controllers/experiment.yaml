@@ -66,8 +66,11 @@ controllers:
     depth: {kp: 0.08, ki: 0, kd: 0.1}
     regularisation: {eps0: 0.05, l: 0.15}
   # The design recommended for a real glider (docs/control.md, "The recommended design"): the
-  # proposed law with glide-path scheduling on the along-track error and integral action across
-  # the track. Gains tuned with `glidetrack tune recommended` on the benchmark's train split.
+  # proposed law with glide-path scheduling on the along-track error, a sink-rate governor that
+  # may move the depth reference by up to depth_allowance where the wanted glide cannot be flown,
+  # integral action across the track and a current observer. Gains tuned with
+  # `glidetrack tune recommended` on the benchmark's train split; depth_allowance is the depth
+  # error a tank run may trade for planar progress.
   recommended:
     type: backstepping
     law: full
@@ -75,8 +78,9 @@ controllers:
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
     turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
-    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.1, depth_return: 30, min_depth: 0.15}
     integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
     regularisation: {eps0: 0.05, l: 0.15}
   # The recommended design with one outer loop removed each, for the ablation of
   # docs/control.md ("Ablation").
@@ -87,8 +91,9 @@ controllers:
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
     turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
-    glide_path: {k_t: 0, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032}
+    glide_path: {k_t: 0, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.1, depth_return: 30, min_depth: 0.15}
     integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
     regularisation: {eps0: 0.05, l: 0.15}
   recommended_without_along_integral:  # glide-path scheduling without its integrator
     type: backstepping
@@ -97,8 +102,9 @@ controllers:
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
     turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
-    glide_path: {k_t: 4.167, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032}
+    glide_path: {k_t: 4.167, k_i: 0, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.1, depth_return: 30, min_depth: 0.15}
     integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
     regularisation: {eps0: 0.05, l: 0.15}
   recommended_without_cross_track:  # no cross-track integrator
     type: backstepping
@@ -107,6 +113,29 @@ controllers:
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
     turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
-    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.1, depth_return: 30, min_depth: 0.15}
     integral: {depth: 0, depth_max: 2, cross_track: 0, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
+    regularisation: {eps0: 0.05, l: 0.15}
+  recommended_without_governor:  # no sink-rate governor
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0, depth_return: 30, min_depth: 0.15}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
+    regularisation: {eps0: 0.05, l: 0.15}
+  recommended_without_current_observer:  # no current observer
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 0.08, k_psi: 1, k_xi: 4, k1: 0.9, k2: 0.1, k3: 4}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.1, depth_return: 30, min_depth: 0.15}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 0}
     regularisation: {eps0: 0.05, l: 0.15}

@@ -70,9 +70,11 @@ controllers:
     depth: {kp: 1, ki: 0, kd: 10}
     regularisation: {eps0: 0.05, l: 0.15}
   # The design recommended for a real glider (docs/control.md, "The recommended design"): the
-  # proposed law with glide-path scheduling on the along-track error and integral action across
-  # the track. The outer loops are those of experiment.yaml's `recommended`, tuned on the
-  # benchmark's train split; the inner gains are Sec. 4.1's.
+  # proposed law with glide-path scheduling on the along-track error, a sink-rate governor,
+  # integral action across the track and a current observer. The outer loops are those of
+  # experiment.yaml's `recommended`, tuned on the benchmark's train split, but for the depth
+  # allowance, 0.3 m for the open-water references of Sec. 4 (0.1 m in the tank); the inner
+  # gains are Sec. 4.1's.
   recommended:
     type: backstepping
     law: full
@@ -80,6 +82,19 @@ controllers:
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
     turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
-    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0.3, depth_return: 30, min_depth: 0}
     integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
+    regularisation: {eps0: 0.05, l: 0.15}
+  # The recommended design without its sink-rate governor, for the ablation of docs/control.md.
+  recommended_without_governor:
+    type: backstepping
+    law: full
+    yaw: turn_rate
+    c: 0.3490658503988659            # pi/9, as the proposed law
+    gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
+    turn_rate: {k_psi: 0.09351, heading_distance: 0.1126, tail_budget: 0.7462, v_min: 0.002, lookahead: 1.050, tail_filter: 2.0}
+    glide_path: {k_t: 4.167, k_i: 0.001443, max_ratio: 0.7863, fold_margin: 0.5032, depth_allowance: 0, depth_return: 30, min_depth: 0}
+    integral: {depth: 0, depth_max: 2, cross_track: 0.001706, cross_max: 1, v_min: 0.005}
+    current_observer: {time_constant: 30}
     regularisation: {eps0: 0.05, l: 0.15}

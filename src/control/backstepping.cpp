@@ -42,8 +42,8 @@ void validate(const BacksteppingConfig& c) {
         gp.max_ratio < 1.0 && std::isfinite(gp.fold_margin) && gp.fold_margin >= 0.0))
     throw std::invalid_argument("glide-path gains need k_t, k_i >= 0, max_ratio in (0, 1), fold_margin >= 0");
   if (!(std::isfinite(gp.depth_allowance) && gp.depth_allowance >= 0.0 && std::isfinite(gp.depth_return) &&
-        gp.depth_return > 0.0))
-    throw std::invalid_argument("the sink-rate governor needs depth_allowance >= 0 and depth_return > 0");
+        gp.depth_return > 0.0 && std::isfinite(gp.min_depth)))
+    throw std::invalid_argument("the sink-rate governor needs depth_allowance >= 0, depth_return > 0 and a finite min_depth");
   const CurrentObserverGains& co = c.current_observer;
   if (!(std::isfinite(co.time_constant) && co.time_constant >= 0.0 && std::isfinite(co.max_speed) && co.max_speed > 0.0))
     throw std::invalid_argument("the current observer needs time_constant >= 0 and max_speed > 0");
@@ -333,8 +333,9 @@ void BacksteppingController::govern_depth(const Vector12& x, const ReferenceSamp
   // The sink rate at which the wanted horizontal speed is the model's shallowest glide.
   const double w_need = u_ref * (1.0 + ratio) * std::tan(gamma_min_);
   const double extra = s.sink_sign * std::max(0.0, w_need - std::abs(w_ref));
-  const double next = std::clamp(s.depth_offset + (extra - s.depth_offset / gp.depth_return) * dt,
-                                 -gp.depth_allowance, gp.depth_allowance);
+  const double lowest = std::max(-gp.depth_allowance, std::min(0.0, gp.min_depth - ref.P[2]));
+  const double next =
+      std::clamp(s.depth_offset + (extra - s.depth_offset / gp.depth_return) * dt, lowest, gp.depth_allowance);
   s.depth_offset_rate = (next - s.depth_offset) / dt;
   s.depth_offset = next;
 }

@@ -149,7 +149,7 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
   }
   if (node.has("glide_path")) {
     const ConfigNode n = node.at("glide_path");
-    n.allow_keys({"k_t", "k_i", "max_ratio", "fold_margin", "depth_allowance", "depth_return"});
+    n.allow_keys({"k_t", "k_i", "max_ratio", "fold_margin", "depth_allowance", "depth_return", "min_depth"});
     GlidePathGains& gp = c.glide_path;
     gp.k_t = n.get_non_negative("k_t");
     gp.k_i = n.get_non_negative("k_i");
@@ -157,6 +157,7 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
     gp.fold_margin = n.get_double("fold_margin", 0.0, 10.0);
     if (n.has("depth_allowance")) gp.depth_allowance = n.get_non_negative("depth_allowance");
     if (n.has("depth_return")) gp.depth_return = n.get_double("depth_return", 1e-3, 1e6);
+    if (n.has("min_depth")) gp.min_depth = n.get_double("min_depth", -1e4, 1e4);
     n.finish();
   }
   if (node.has("current_observer")) {

@@ -179,11 +179,13 @@ TEST(NoAllocation, ControllerUpdates) {
   simplified.yaw = YawChannel::kFaithful;
   BacksteppingConfig sideslip = full;
   sideslip.yaw = YawChannel::kSideslip;
-  BacksteppingConfig recommended = full;  // glide-path scheduling and every integrator
+  BacksteppingConfig recommended = full;  // glide-path scheduling, the governor, every integrator, the observer
   recommended.glide_path.k_t = 2.0;
   recommended.glide_path.k_i = 0.01;
   recommended.integral.cross_track = 0.01;
   recommended.integral.depth = 0.01;
+  recommended.glide_path.depth_allowance = 0.1;
+  recommended.current_observer.time_constant = 30.0;
   BacksteppingController a(model, full), b(model, simplified), d(model, sideslip), r(model, recommended);
   PidController pid(PidConfig{});
   const LinearGlide ref = linear_glide_reference();

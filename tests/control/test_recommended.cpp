@@ -273,6 +273,34 @@ TEST(SinkRateGovernor, StaysWithinTheAllowanceAndResets) {
   EXPECT_EQ(c.integrators().depth_offset, 0.0);
 }
 
+TEST(SinkRateGovernor, KeepsTheMovedDepthBelowTheSurfaceClearance) {
+  // Given a nearly level climbing reference that reaches the surface, and a governor with a
+  // 0.3 m allowance and a surface clearance of 0.15 m
+  const GliderModel model(miniglider_params());
+  const ControlContext ctx{Input{-0.003, 0.0, 0.0}, 0.1};
+  BacksteppingConfig k = governed(0.3);
+  k.glide_path.min_depth = 0.15;
+  BacksteppingController c(model, k);
+  for (int i = 0; i < 8000; ++i) {
+    const double t = 0.1 * i;
+    ReferenceSample r = level_track(t, 0.03, -0.002);
+    r.P[2] = std::max(0.4 - 0.002 * t, 0.0);
+    c.compute(on_track(r, 0.0), r, t, ctx);
+    // Then the moved reference z_d + dz is never shallower than 0.15 m, unless z_d itself is,
+    // and then it is not moved up at all
+    EXPECT_GE(r.P[2] + c.integrators().depth_offset, std::min(r.P[2], 0.15) - 1e-12) << t;
+  }
+  // And where the reference is deeper than the clearance plus the allowance, the full
+  // allowance is used
+  BacksteppingController deep(model, k);
+  for (int i = 0; i < 3000; ++i) {
+    ReferenceSample r = level_track(0.1 * i, 0.03, -0.002);
+    r.P[2] = 2.0;
+    deep.compute(on_track(r, 0.0), r, 0.1 * i, ctx);
+  }
+  EXPECT_LT(deep.integrators().depth_offset, -0.2);
+}
+
 TEST(CurrentObserver, ConvergesToASteadyCurrentAndBoundsItsEstimate) {
   // Given a robot gliding at 4 cm/s through the water, heading 30 degrees, carried by a
   // current of (3, -5) mm/s
@@ -329,11 +357,12 @@ TEST(SinkRateGovernor, PresetKeysAreReadAndChecked) {
   // Given a preset with the governor and the current observer
   const std::string good = std::string(kPreset) +
                            "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 0.5, fold_margin: 0.3, depth_allowance: 0.2, "
-                           "depth_return: 45}\n"
+                           "depth_return: 45, min_depth: 0.2}\n"
                            "    current_observer: {time_constant: 25, max_speed: 0.05}\n";
   const BacksteppingConfig c = read(good, {"r"}).front().backstepping;
   EXPECT_EQ(c.glide_path.depth_allowance, 0.2);
   EXPECT_EQ(c.glide_path.depth_return, 45.0);
+  EXPECT_EQ(c.glide_path.min_depth, 0.2);
   EXPECT_EQ(c.current_observer.time_constant, 25.0);
   EXPECT_EQ(c.current_observer.max_speed, 0.05);
   // When the allowance is negative, then the reader names the key and its line

@@ -175,8 +175,11 @@ TEST(ErrorBudget, TheOutputFeedbackLoopMeetsItsTargets) {
       const auto e_rho = [](const TrialMetrics& t) { return t.truth.e_rho; };
       const auto travel = [](const TrialMetrics& t) { return t.actuators.delta.travel_per_minute; };
       const auto at_limit = [](const TrialMetrics& t) { return t.actuators.delta.at_limit; };
-      // Every controller: mean RMS e_rho at most 1.3 times that of the truth-fed loop
-      EXPECT_LE(mean(full, e_rho), 1.3 * mean(truth, e_rho)) << name;
+      // Every controller: mean RMS e_rho at most 1.3 times that of the truth-fed loop, plus the
+      // RMS error of the position estimate, which no controller can see (0.02 m on Eq. 22; on
+      // Eq. 21, which leaves the tank at 255 s and runs on dead reckoning after, 0.17-0.43 m)
+      const auto pos = [](const TrialMetrics& t) { return t.position_rms_estimation_error; };
+      EXPECT_LE(mean(full, e_rho), 1.3 * mean(truth, e_rho) + mean(full, pos)) << name;
       if (e.controllers[ci].type == ControllerSpec::Type::kBackstepping) {
         // Backstepping: the tail at a range limit in at most 5 % of the steps
         EXPECT_LE(mean(full, at_limit), 0.05) << name;

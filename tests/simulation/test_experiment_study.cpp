@@ -54,6 +54,15 @@ TEST(ExperimentStudy, BacksteppingBeatsPidAndNothingDiverges) {
     // and the proposed and baseline laws are within 15 % of each other (docs/reproduction.md:
     // the proposed one is lower on Eq. 21, the baseline on Eq. 22)
     EXPECT_LT(std::abs(e_rho.at("proposed") - e_rho.at("baseline")), 0.15 * e_rho.at("baseline")) << traj;
+    // and the recommended design has the lowest mean of all (docs/control.md, "What it does and
+    // does not achieve"), with a depth error within its governor's 0.1 m allowance
+    for (const char* c : {"proposed", "baseline", "pid"}) EXPECT_LT(e_rho.at("recommended"), e_rho.at(c)) << traj << "/" << c;
+    for (const ExperimentRun& r : runs) {
+      if (r.trajectory != traj || r.controller != "recommended") continue;
+      for (const TrialMetrics& t : r.trials) {
+        EXPECT_LT(t.truth.e_z, 0.1) << traj;
+      }
+    }
   }
 }
 

@@ -102,3 +102,23 @@ TEST(PaperStudy, RecommendedKeepsTheMarginsOfTable2) {
     EXPECT_LE(ratio, bound) << traj;
   }
 }
+
+TEST(PaperStudy, RecommendedKeepsItsMarginUnderHydrodynamicModelError) {
+  // Given the Sec. 4 study flown by a plant with 20 % more drag and less lift than the model
+  // (config/studies/robustness_hydrodynamics.yaml), whose sawtooth it cannot glide for most
+  // of its length
+  const SimulationStudy study = read_simulation_study(
+      ConfigNode::load_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/studies/robustness_hydrodynamics.yaml"));
+  std::map<std::string, std::map<std::string, TrackingMetrics>> m;
+  for (const StudyRun& r : run_study(study, "", 2)) {
+    ASSERT_EQ(r.result.run.reason, StopReason::kCompleted) << r.trajectory << "/" << r.controller;
+    m[r.trajectory][r.controller] = r.result.metrics;
+  }
+  for (const char* traj : {"linear", "sawtooth"}) {
+    const auto& c = m.at(traj);
+    // Then the recommended design stays below 0.85 of the better of baseline and PID
+    EXPECT_LE(c.at("recommended").e_rho / std::min(c.at("baseline").e_rho, c.at("pid").e_rho), 0.85) << traj;
+    // at a depth error its governor's 0.3 m allowance bounds, up to the inner loop's own error
+    EXPECT_LT(c.at("recommended").e_z, 0.3 + c.at("proposed").e_z) << traj;
+  }
+}

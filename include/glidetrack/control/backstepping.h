@@ -100,6 +100,9 @@ struct GlidePathGains {
   /// so the glider keeps pace along the track at the cost of a depth error.
   double depth_allowance = 0.0;
   double depth_return = 30.0;  ///< time constant [s] > 0 with which the moved depth returns
+  /// The governor moves the depth reference no shallower than this [m] (nor than z_d, where
+  /// the reference itself is shallower): the surface clearance of the place it flies in.
+  double min_depth = 0.0;
   bool active() const { return k_t > 0.0 || k_i > 0.0; }
 };
 
