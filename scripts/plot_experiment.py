@@ -317,7 +317,7 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
         top = 0.96
     fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, top + 0.005), ncol=len(handles),
                frameon=False, fontsize=10, handlelength=2.2, columnspacing=1.4)
-    fig.subplots_adjust(left=0.045, right=0.985, bottom=0.055, top=top - 0.065, hspace=0.45, wspace=0.28)
+    fig.subplots_adjust(left=0.045, right=0.985, bottom=0.075, top=top - 0.065, hspace=0.45, wspace=0.28)
     # The title of (i) spans its four bar charts; placed once the layout is final.
     pos = [a.get_position() for a in stat_axes]
     fig.text(0.5 * (pos[0].x0 + pos[-1].x1), pos[0].y1 + 0.03, label, ha="center", va="bottom", fontsize=9)
