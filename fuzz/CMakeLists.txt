@@ -69,6 +69,11 @@ if(GLIDETRACK_CLANGXX)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/config_readers
                    ${GLIDETRACK_FUZZ_SECONDS} fuzz_config_readers ${CMAKE_CURRENT_SOURCE_DIR}/seeds_config)
   set_tests_properties(fuzz.text_protocol fuzz.config_readers PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
+  # Each builds its fuzzer before it runs (fuzz_config_readers: the whole library under the
+  # sanitizers, minutes). A high cost makes a parallel ctest without timings of an earlier run
+  # start them first, so the rest of the suite runs beside those builds, not after them.
+  set_tests_properties(fuzz.config_readers PROPERTIES COST 1000)
+  set_tests_properties(fuzz.text_protocol PROPERTIES COST 100)
 else()
   message(STATUS "clang++ not found: the fuzz tests are not registered")
 endif()

@@ -19,10 +19,12 @@
 # So every unit test runs sanitized, with the hostile-input corpus, the robot runtime against
 # hostile peers and the two-process robot runs, and the controller property test with 10^4
 # states per preset instead of 10^5 (GLIDETRACK_TEST_PROPERTY_STATES).
-# Under emulation (step 4) the study-level tests but the plant's are left out too, and so is
-# the run of every documented plot example (Python draws those figures, whatever the
-# architecture of the CLI). `bash scripts/sanitize.sh` alone runs all but the fuzzers, install
-# and package tests sanitized, at full counts. GLIDETRACK_SKIP_LOAD=1, GLIDETRACK_SKIP_SANITIZE=1
+# Under emulation (step 4) the study-level tests but the plant's are left out too, and so are
+# the plot tests (Python draws those figures, whatever the architecture of the CLI); the
+# property test draws 10^4 states per preset there too (under qemu 10^5 take 30-50 s per
+# preset). `bash scripts/sanitize.sh` alone runs all but the fuzzers, install and package
+# tests sanitized, at full counts; `bash scripts/cross_aarch64.sh` alone runs the whole suite
+# under qemu. GLIDETRACK_SKIP_LOAD=1, GLIDETRACK_SKIP_SANITIZE=1
 # and GLIDETRACK_SKIP_AARCH64=1 leave out steps 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,7 +40,8 @@ if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
     bash scripts/sanitize.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
-  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.EveryExampleOfTheDocs}" \
+  GLIDETRACK_TEST_PROPERTY_STATES="${GLIDETRACK_TEST_PROPERTY_STATES:-10000}" \
+  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.}" \
     bash scripts/cross_aarch64.sh
   if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
     E2E_TARGETS=qemu bash scripts/e2e_under_load.sh

@@ -21,9 +21,10 @@
 namespace glidetrack {
 namespace {
 
-// 10^5 states per preset. GLIDETRACK_TEST_PROPERTY_STATES sets another count: the sanitized run
-// of the test command takes 10^4, which still draws every kind of absurd input thousands of
-// times, at a tenth of the cost, which the instrumentation raises about thirtyfold.
+// 10^5 states per preset. GLIDETRACK_TEST_PROPERTY_STATES sets another count: the sanitized and
+// emulated runs of the test command take 10^4, which still draws every kind of absurd input
+// thousands of times, at a tenth of the cost, which the sanitizers raise about thirtyfold and
+// qemu about tenfold.
 int states_per_preset() {
   const char* s = std::getenv("GLIDETRACK_TEST_PROPERTY_STATES");
   const long n = s ? std::strtol(s, nullptr, 10) : 0;
