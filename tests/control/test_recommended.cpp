@@ -57,6 +57,18 @@ std::vector<ControllerSpec> read(const std::string& yaml, const std::vector<std:
   return read_controller_presets(ConfigNode::parse(yaml, "presets.yaml"), names, ActuatorLimits::paper());
 }
 
+// The message with which the reader refuses preset "r" of `yaml` (empty, and a failure, if it
+// accepts it).
+std::string refusal(const std::string& yaml) {
+  try {
+    read(yaml, {"r"});
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "the reader accepted:\n" << yaml;
+  return {};
+}
+
 const char* const kPreset =
     "controllers:\n"
     "  r:\n"
@@ -160,15 +172,10 @@ TEST(GlidePath, PresetKeysAreReadAndCheckedAgainstTheInnerLoop) {
   // key and line: the third-order depth error dynamics would not be Hurwitz
   const std::string unstable = std::string(kPreset) +
                                "    integral: {depth: 0.08, depth_max: 2, cross_track: 0, cross_max: 1, v_min: 0.005}\n";
-  try {
-    read(unstable, {"r"});
-    FAIL() << "an unstable depth integral was accepted";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("presets.yaml:9"), std::string::npos) << what;
-    EXPECT_NE(what.find("controllers.r.integral.depth"), std::string::npos) << what;
-    EXPECT_NE(what.find("k1 * k_z"), std::string::npos) << what;
-  }
+  const std::string what = refusal(unstable);
+  EXPECT_NE(what.find("presets.yaml:9"), std::string::npos) << what;
+  EXPECT_NE(what.find("controllers.r.integral.depth"), std::string::npos) << what;
+  EXPECT_NE(what.find("k1 * k_z"), std::string::npos) << what;
   // And a speed ratio of 1 or more (a wanted horizontal speed of 0) is refused
   const std::string ratio = std::string(kPreset) + "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 1.0, fold_margin: 0.3}\n";
   EXPECT_THROW(read(ratio, {"r"}), ConfigError);
@@ -369,14 +376,9 @@ TEST(SinkRateGovernor, PresetKeysAreReadAndChecked) {
   const std::string negative = std::string(kPreset) +
                                "    glide_path: {k_t: 0.5, k_i: 0, max_ratio: 0.5, fold_margin: 0.3, "
                                "depth_allowance: -0.1}\n";
-  try {
-    read(negative, {"r"});
-    FAIL() << "a negative depth allowance was accepted";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("presets.yaml:9"), std::string::npos) << what;
-    EXPECT_NE(what.find("controllers.r.glide_path.depth_allowance"), std::string::npos) << what;
-  }
+  const std::string what = refusal(negative);
+  EXPECT_NE(what.find("presets.yaml:9"), std::string::npos) << what;
+  EXPECT_NE(what.find("controllers.r.glide_path.depth_allowance"), std::string::npos) << what;
   // And the observer is refused on a yaw channel it does not steer
   const std::string sideslip = std::string(kPreset).replace(std::string(kPreset).find("yaw: turn_rate"), 14,
                                                              "yaw: sideslip") +
