@@ -130,6 +130,14 @@ if(GLIDETRACK_BUILD_TESTS)
       set_tests_properties(sanitize.ProbeIsReported.${defect} PROPERTIES PASS_REGULAR_EXPRESSION "${report_${defect}}")
     endforeach()
   endif()
+  if(NOT CMAKE_CROSSCOMPILING AND NOT GLIDETRACK_SANITIZE)
+    # The bytes of every shipped study, the benchmark's test split, the synthetic identification
+    # and a stepped robot run, against tests/data/golden/manifest.txt: a change to the loop that
+    # moves a number fails here. The manifest is this build's (Release, the native compiler).
+    add_test(NAME golden.ShippedRunsKeepTheirBytes
+      COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/golden/check_outputs.py --glidetrack $<TARGET_FILE:glidetrack_cli>)
+    set_tests_properties(golden.ShippedRunsKeepTheirBytes PROPERTIES TIMEOUT 1800)
+  endif()
   if(NOT CMAKE_CROSSCOMPILING)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
