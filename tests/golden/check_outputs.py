@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The bytes of every shipped run, against a committed manifest.
 
-Runs every shipped study, the tracking benchmark's test split, `identify miniglider_synthetic`
+Runs every shipped open-loop scenario and study, the tracking benchmark's test split, `identify miniglider_synthetic`
 and a stepped robot run (sim-robot sim_tank with run-robot run_eq21), and compares the SHA-256
 of every output file with tests/data/golden/manifest.txt. A change to the loop that moves any
 number of any of these runs fails here, naming the files.
@@ -33,6 +33,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 MANIFEST = HERE.parent / "data" / "golden" / "manifest.txt"
 
+SCENARIOS = ["straight_glide", "tail_spiral"]
 STUDIES = ["paper_simulation", "robustness_hydrodynamics", "yaw_gain_sweep", "paper_experiment",
            "experiment_error_budget"]
 FIGURES = {".png", ".pdf", ".svg"}
@@ -66,6 +67,8 @@ def robot_run(glidetrack, out):
 
 
 def produce(glidetrack, out):
+    for s in SCENARIOS:
+        run([glidetrack, "simulate", s, "--out", str(out / "simulate" / s), "--quiet"])
     for s in STUDIES:
         run([glidetrack, "study", s, "--out", str(out / "study" / s), "--quiet", "--no-plots"])
     run([glidetrack, "benchmark", "tracking", "--split", "test", "--out", str(out / "benchmark_test"), "--quiet",
