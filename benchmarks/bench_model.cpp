@@ -8,10 +8,10 @@
 #include "glidetrack/integration/plant_step.h"
 #include "glidetrack/integration/rk4.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/model/steady_glide.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 
 using namespace glidetrack;
 
@@ -132,19 +132,21 @@ void BM_OpenLoopRun600s(benchmark::State& state) {
   x0[kTheta] += 0.2;
   const Input u{0.01, 0.03, 0.2};
   auto policy = [&](double, const Vector12&, const Input&) { return u; };
-  double row[kBaseLogColumns];
+  LogLayout layout;
+  const BaseColumns base = BaseColumns::add(layout);
+  LogRow row(layout);
   long rows = 0;
   for (auto _ : state) {
     SimulationResult r;
     if (write_csv) {
-      CsvLog log(path, base_log_columns());
+      CsvLog log(path, layout.names());
       r = run_simulation(model, s, x0, u, policy, [&](double t, const Vector12& x, const Input& a, const Input& c) {
-        fill_base_row(t, x, a, c, row);
-        log.write_row(row, kBaseLogColumns);
+        base.fill(row.data(), t, x, a, c);
+        log.write_row(row.data(), row.size());
       });
     } else {
       r = run_simulation(model, s, x0, u, policy, [&](double t, const Vector12& x, const Input& a, const Input& c) {
-        fill_base_row(t, x, a, c, row);
+        base.fill(row.data(), t, x, a, c);
         benchmark::DoNotOptimize(row[1]);
       });
     }

@@ -14,7 +14,7 @@
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/references/paper_references.h"
-#include "glidetrack/robot/control_cycle.h"
+#include "glidetrack/robot/robot_cycle.h"
 #include "glidetrack/robot/text_protocol.h"
 
 using namespace glidetrack;
@@ -61,14 +61,14 @@ struct Pipeline {
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Reference> reference = make_named_reference("eq21");
   FailsafeMonitor failsafe{FailsafeSettings{}};
-  std::unique_ptr<ControlCycle> cycle;
+  std::unique_ptr<RobotCycle> cycle;
   TextProtocol protocol;
 
   Pipeline() {
     wiring.map = model.params().actuator_map;
     const ConfigNode presets = ConfigNode::load_file(source("config/controllers/experiment.yaml"));
     controller = make_controller(read_controller_presets(presets, {"proposed"}, wiring.limits).front(), model);
-    cycle = std::make_unique<ControlCycle>(estimator, *controller, *reference, wiring, failsafe, ErrorSettings{}, 0.1);
+    cycle = std::make_unique<RobotCycle>(estimator, *controller, *reference, wiring, failsafe, ErrorSettings{}, 0.1);
     State x0;
     x0.x << -1.0, 0.05, 0.6, 0.02, -0.05, 0.02, 0.045, -0.001, 0.008, 0.001, 0.0, -0.03;
     cycle->reset(x0, Input{});
@@ -93,7 +93,7 @@ void BM_RobotFullCycle(benchmark::State& state) {
     // The failsafe clock follows the cycle's time; restart it before the reference leaves the tank.
     const double t = 0.1 * static_cast<double>(k % 1000);
     if (k % 1000 == 0) p.failsafe.start(0.0);
-    const CycleResult& r = p.cycle->step(t, k % 1000 == 0 ? 0.0 : 0.1, frame, true);
+    const RobotCycleResult& r = p.cycle->step(t, k % 1000 == 0 ? 0.0 : 0.1, frame, true);
     benchmark::DoNotOptimize(p.protocol.format_command(r.actuators, cmd, sizeof(cmd)));
     if (r.triggered != FailsafeReason::kNone && triggers++ == 0) why = p.failsafe.message();
     ++k;

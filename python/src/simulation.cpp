@@ -7,10 +7,10 @@
 
 #include "bindings.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/scenario_file.h"
-#include "glidetrack/simulation/input_schedule.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/input_schedule.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/simulation/study.h"
 #include "glidetrack/simulation/study_file.h"
 #include "glidetrack/simulation/tracking.h"
@@ -44,17 +44,19 @@ Run open_loop(const GliderModel& model, const std::vector<ScheduleRow>& inputs, 
               const Vector12& x0, const Input& u0) {
   const InputSchedule schedule(inputs);
   InputSchedule::Cursor cursor = schedule.cursor();
+  LogLayout layout;
+  const BaseColumns base = BaseColumns::add(layout);
+  LogRow row(layout);
   std::vector<double> rows;
-  rows.reserve(static_cast<std::size_t>(control_periods(settings) + 1) * kBaseLogColumns);
-  std::array<double, kBaseLogColumns> row{};
+  rows.reserve(static_cast<std::size_t>(control_periods(settings) + 1) * layout.size());
   Run out;
   out.result = run_simulation(
       model, settings, x0, u0, [&](double t, const Vector12&, const Input&) { return cursor.at(t); },
       [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
-        fill_base_row(t, x, achieved, cmd, row.data());
-        rows.insert(rows.end(), row.begin(), row.end());
+        base.fill(row.data(), t, x, achieved, cmd);
+        rows.insert(rows.end(), row.data(), row.data() + row.size());
       });
-  out.columns = base_log_columns();
+  out.columns = layout.names();
   out.log = columns_dict(out.columns, rows);
   return out;
 }

@@ -51,6 +51,10 @@ Input clamp_to_range(const ActuatorLimits& limits, const Input& u) {
           clamp_to_range(limits.delta, u.delta)};
 }
 
+Input safe_input(const ActuatorLimits& limits) {
+  return clamp_to_range(limits, Input{limits.m0.min, 0.0, 0.0});
+}
+
 double m0_from_mu(const ActuatorMap& map, double mu) { return (mu - map.m0_c) * map.m0_s; }
 double mu_from_m0(const ActuatorMap& map, double m0) { return m0 / map.m0_s + map.m0_c; }
 double rp1_from_mu(const ActuatorMap& map, double mu) { return (mu - map.rp1_c) * map.rp1_s; }

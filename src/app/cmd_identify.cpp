@@ -26,7 +26,7 @@
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/util/interrupt.h"
 
@@ -59,7 +59,7 @@ int run_identify(IdentifyOptions opt) {
   for (const LogSource& src : config.logs) {
     if (!src.scenario) continue;
     const double rows = static_cast<double>(control_periods(src.scenario->settings) + 1);
-    estimate += rows * static_cast<double>(CsvLog::max_row_bytes(kBaseLogColumns));
+    estimate += rows * static_cast<double>(CsvLog::max_row_bytes(base_log_columns().size()));
     what += (what.empty() ? "" : ", ") + src.name + ": " + std::to_string(static_cast<long>(rows)) + " rows";
   }
   if (estimate > static_cast<double>(opt.max_log_bytes))

@@ -72,7 +72,7 @@ int run_robot(const RunRobotOptions& opt) {
   FailsafeMonitor failsafe(cfg.failsafe);
   const TextProtocol protocol(cfg.protocol);
   RobotLink link(protocol, cfg.link);
-  ControlCycle cycle(estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
+  RobotCycle cycle(estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
                      1.0 / cfg.runtime.rate);
   RobotRuntime runtime(link, cycle, cfg.runtime);
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack simulate SCENARIO.yaml --out DIR
 // Runs the open-loop scenario and writes DIR/log.csv (one row per control step, columns of
-// io/log_columns.h) and DIR/run.json (io/run_info.h). Exit 1 if the state turns non-finite or the
+// loop/log_layout.h) and DIR/run.json (io/run_info.h). Exit 1 if the state turns non-finite or the
 // log cannot be written, 130/143 on SIGINT/SIGTERM: the log is then complete up to its last row
 // and run.json records why the run stopped (stop_reason non_finite, write_error, interrupted).
 // A run whose log would exceed --max-log-size is refused before it starts (exit 2).
@@ -15,12 +15,12 @@
 #include "command_registry.h"
 #include "data_dir.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/sha256.h"
-#include "glidetrack/simulation/input_schedule.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/input_schedule.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -42,18 +42,21 @@ int run_simulate(SimulateOptions opt) {
   const GliderModel model(sc.vehicle);
   const InputSchedule schedule(sc.inputs);
 
+  LogLayout layout;
+  const BaseColumns base = BaseColumns::add(layout);
+  LogRow row(layout);
+
   // The log has one row per control step: refuse a run whose log cannot fit before starting it.
   const long periods = control_periods(sc.settings);
-  const double estimate = static_cast<double>(periods + 1) * static_cast<double>(CsvLog::max_row_bytes(kBaseLogColumns));
+  const double estimate = static_cast<double>(periods + 1) * static_cast<double>(CsvLog::max_row_bytes(layout.size()));
   if (estimate > static_cast<double>(opt.max_log_bytes)) {
     const ConfigNode root = ConfigNode::load_file(opt.scenario);
     require_log_fits(estimate, opt.max_log_bytes, root.at("duration"),
-                     std::to_string(periods + 1) + " rows of " + std::to_string(kBaseLogColumns) + " columns");
+                     std::to_string(periods + 1) + " rows of " + std::to_string(layout.size()) + " columns");
   }
 
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const std::string log_path = (out / "log.csv").string();
-  std::array<double, kBaseLogColumns> row{};
   InputSchedule::Cursor cursor = schedule.cursor();
 
   // Rows the sink has handed to the log, and the time of the last one.
@@ -64,12 +67,12 @@ int run_simulate(SimulateOptions opt) {
   int code = kExitOk;
   std::unique_ptr<CsvLog> log;
   try {
-    log = std::make_unique<CsvLog>(log_path, base_log_columns());
+    log = std::make_unique<CsvLog>(log_path, layout.names());
     result = run_simulation(
         model, sc.settings, sc.initial.x, sc.initial.achieved,
         [&](double t, const Vector12&, const Input&) { return cursor.at(t); },
         [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
-          fill_base_row(t, x, achieved, cmd, row.data());
+          base.fill(row.data(), t, x, achieved, cmd);
           log->write_row(row.data(), row.size());
           ++rows_logged;
           t_logged = t;

@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/identification/synthetic_log.h"
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include "glidetrack/io/log_columns.h"
-#include "glidetrack/simulation/input_schedule.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/log_layout.h"
+#include "glidetrack/loop/input_schedule.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/util/random.h"
 
 namespace glidetrack {
@@ -20,28 +19,32 @@ CsvTable synthetic_log(const Scenario& scenario, const SyntheticLogOptions& opti
   const InputSchedule schedule(scenario.inputs);
   InputSchedule::Cursor cursor = schedule.cursor();
 
+  LogLayout layout;
+  const BaseColumns base = BaseColumns::add(layout);
+  LogRow row(layout);
   CsvTable table;
-  const std::vector<std::string> base = base_log_columns();
-  std::vector<int> keep;  // indices into the base row
-  for (int c = 0; c < static_cast<int>(base.size()); ++c) {
-    const bool velocity = c >= 1 + kV1 && c <= 1 + kV3;
+  std::vector<std::size_t> keep;  // the columns of the base row the log holds
+  for (std::size_t c = 0; c < layout.size(); ++c) {
+    const bool velocity = c == base.state.at[kV1] || c == base.state.at[kV2] || c == base.state.at[kV3];
     if (velocity && !options.body_velocity) continue;
     keep.push_back(c);
-    table.header.push_back(base[static_cast<std::size_t>(c)]);
+    table.header.push_back(layout.names()[c]);
   }
   Rng rng(options.seed);
-  std::array<double, kBaseLogColumns> row{};
+  auto add_noise = [&](int first, double sigma) {
+    for (int i = 0; i < 3; ++i) row[base.state.at[static_cast<std::size_t>(first + i)]] += sigma * rng.normal();
+  };
   const SimulationResult result = run_simulation(
       model, scenario.settings, scenario.initial.x, scenario.initial.achieved,
       [&](double t, const Vector12&, const Input&) { return cursor.at(t); },
       [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
-        fill_base_row(t, x, achieved, cmd, row.data());
-        for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(1 + kX + i)] += n.position * rng.normal();
-        for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(1 + kPhi + i)] += n.orientation * rng.normal();
-        for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(1 + kW1 + i)] += n.angular_rate * rng.normal();
+        base.fill(row.data(), t, x, achieved, cmd);
+        add_noise(kX, n.position);
+        add_noise(kPhi, n.orientation);
+        add_noise(kW1, n.angular_rate);
         std::vector<double> out;
         out.reserve(keep.size());
-        for (int c : keep) out.push_back(row[static_cast<std::size_t>(c)]);
+        for (std::size_t c : keep) out.push_back(row[c]);
         table.rows.push_back(std::move(out));
       });
   if (result.reason != StopReason::kCompleted)

@@ -49,8 +49,6 @@ void require_in_range(const ConfigNode& at, double v, const ChannelLimits& c, co
 
 }  // namespace
 
-const char* integrator_name(IntegratorKind kind) { return kind == IntegratorKind::kRk4 ? "rk4" : "dopri5"; }
-
 ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits& base) {
   if (!node.is_map()) node.fail("expected a map of channels (m0, rp1, delta), got " + node.describe());
   node.allow_keys({"m0", "rp1", "delta"});

@@ -19,10 +19,6 @@ void validate(const ActuatorWiring& w) {
   if (!(w.servo.min_deg < w.servo.max_deg)) throw std::invalid_argument("actuator wiring: servo needs min_deg < max_deg");
 }
 
-Input safe_input(const ActuatorLimits& limits) {
-  return clamp_to_range(limits, Input{limits.m0.min, 0.0, 0.0});
-}
-
 RobotActuators to_robot(const ActuatorWiring& w, const Input& u) {
   const Input safe = safe_input(w.limits);
   const Input finite{std::isfinite(u.m0) ? u.m0 : safe.m0, std::isfinite(u.rp1) ? u.rp1 : safe.rp1,

@@ -2,27 +2,90 @@
 #include "glidetrack/robot/robot_runtime.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 
-#include "glidetrack/io/log_columns.h"
-#include "glidetrack/simulation/tracking.h"
+#include "glidetrack/loop/log_layout.h"
 
 namespace glidetrack {
 
 namespace {
-constexpr const char* kOwnColumns[] = {
-    "t_clock",   "t_wall",      "meas_depth",  "meas_phi",    "meas_theta",  "meas_psi",    "meas_w1",
-    "meas_w2",   "meas_w3",     "meas_tags",   "meas_tag_x",  "meas_tag_y",  "meas_tag_z",  "meas_tag_psi",
-    "st_depth",  "st_attitude", "st_rates",    "st_tags",     "st_inputs",   "ctrl_m0",     "ctrl_rp1",
-    "ctrl_delta", "mass_pct",   "pump_pct",    "servo_deg",   "sent",        "failsafe",    "connected",
-    "owed",      "sigma_x",     "sigma_y",     "sigma_z",     "sigma_psi",   "dead_reckoning", "late",
-    "compute",   "overrun",     "skipped"};
-constexpr std::size_t kNumOwn = sizeof(kOwnColumns) / sizeof(kOwnColumns[0]);
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
+
+namespace runtime_log {
+
+// The replies of a cycle (meas_*: NaN where the channel's reply was not valid; meas_tags is the
+// number of fixes, the first fix's pose after it) and each channel's reply status (st_*).
+struct ReplyColumns {
+  std::size_t depth = 0, tags = 0;
+  std::array<std::size_t, 3> rpy{}, w_B{};
+  std::array<std::size_t, 4> tag{};
+  std::array<std::size_t, kNumSensorChannels> status{};
+  static ReplyColumns add(LogLayout& l) {
+    ReplyColumns c;
+    c.depth = l.add("meas_depth");
+    c.rpy = {l.add("meas_phi"), l.add("meas_theta"), l.add("meas_psi")};
+    c.w_B = {l.add("meas_w1"), l.add("meas_w2"), l.add("meas_w3")};
+    c.tags = l.add("meas_tags");
+    c.tag = {l.add("meas_tag_x"), l.add("meas_tag_y"), l.add("meas_tag_z"), l.add("meas_tag_psi")};
+    for (int i = 0; i < kNumSensorChannels; ++i)
+      c.status[static_cast<std::size_t>(i)] = l.add(std::string("st_") + channel_name(static_cast<SensorChannel>(i)));
+    return c;
+  }
+  void fill(double* row, const SensorFrame& f) const {
+    auto meas = [&](SensorChannel c, double v) { return f.ok(c) ? v : kNaN; };
+    row[depth] = meas(SensorChannel::kDepth, f.depth);
+    for (std::size_t i = 0; i < 3; ++i) row[rpy[i]] = meas(SensorChannel::kAttitude, f.rpy[static_cast<Eigen::Index>(i)]);
+    for (std::size_t i = 0; i < 3; ++i) row[w_B[i]] = meas(SensorChannel::kRates, f.w_B[static_cast<Eigen::Index>(i)]);
+    const bool tag_seen = f.ok(SensorChannel::kTags) && f.n_tags > 0;
+    row[tags] = f.ok(SensorChannel::kTags) ? static_cast<double>(f.n_tags) : kNaN;
+    for (std::size_t i = 0; i < 3; ++i) row[tag[i]] = tag_seen ? f.tags[0].p_I[static_cast<Eigen::Index>(i)] : kNaN;
+    row[tag[3]] = tag_seen ? f.tags[0].psi : kNaN;
+    for (std::size_t i = 0; i < status.size(); ++i) row[status[i]] = static_cast<double>(f.status[i]);
+  }
+};
+
+// The command in the robot's units.
+struct RobotActuatorColumns {
+  std::size_t mass = 0, pump = 0, servo = 0;
+  static RobotActuatorColumns add(LogLayout& l, const std::string& suffix) {
+    return {l.add("mass_pct" + suffix), l.add("pump_pct" + suffix), l.add("servo_deg" + suffix)};
+  }
+  void fill(double* row, const RobotActuators& a) const {
+    row[mass] = a.mass_pct;
+    row[pump] = a.pump_pct;
+    row[servo] = a.servo_deg;
+  }
+};
+
+}  // namespace runtime_log
+
+// The runtime's log (docs/robot.md, "Log"): the tracking columns, of the estimate, then the
+// clocks, the replies, the controller's own output (NaN where it did not run), the command in
+// the robot's units, the link and failsafe, the filter's standard deviations and mode, and the
+// cycle's timing.
+struct RuntimeLog {
+  using ReplyColumns = runtime_log::ReplyColumns;
+  using RobotActuatorColumns = runtime_log::RobotActuatorColumns;
+  LogLayout layout;
+  BaseColumns base = BaseColumns::add(layout);
+  TrackingColumns tracking = TrackingColumns::add(layout);
+  std::size_t t_clock = layout.add("t_clock"), t_wall = layout.add("t_wall");
+  ReplyColumns replies = ReplyColumns::add(layout);
+  InputColumns controller = InputColumns::add(layout, "ctrl_", "");
+  RobotActuatorColumns actuators = RobotActuatorColumns::add(layout, "");
+  std::size_t sent = layout.add("sent"), failsafe = layout.add("failsafe"), connected = layout.add("connected"),
+              owed = layout.add("owed");
+  std::array<std::size_t, 4> sigma = {layout.add("sigma_x"), layout.add("sigma_y"), layout.add("sigma_z"),
+                                      layout.add("sigma_psi")};
+  std::size_t dead_reckoning = layout.add("dead_reckoning");
+  std::size_t late = layout.add("late"), compute = layout.add("compute"), overrun = layout.add("overrun"),
+              skipped = layout.add("skipped");
+};
 
 void validate(const RuntimeSettings& s) {
   if (!(std::isfinite(s.rate) && s.rate > 0.0 && s.rate <= kMaxControlRate))
@@ -33,13 +96,9 @@ void validate(const RuntimeSettings& s) {
     throw std::invalid_argument("runtime: reconnect interval must be >= 0");
 }
 
-std::vector<std::string> runtime_log_columns() {
-  std::vector<std::string> c = tracking_log_columns();
-  for (const char* n : kOwnColumns) c.emplace_back(n);
-  return c;
-}
+std::vector<std::string> runtime_log_columns() { return RuntimeLog().layout.names(); }
 
-RobotRuntime::RobotRuntime(RobotLink& link, ControlCycle& cycle, RuntimeSettings settings)
+RobotRuntime::RobotRuntime(RobotLink& link, RobotCycle& cycle, RuntimeSettings settings)
     : link_(link), cycle_(cycle), settings_(settings) {
   validate(settings_);
 }
@@ -49,9 +108,9 @@ RobotRuntime::~RobotRuntime() {
 }
 
 void RobotRuntime::open_log(const std::string& path) {
-  const std::vector<std::string> cols = runtime_log_columns();
-  log_ = std::make_unique<CsvLog>(path, cols);
-  row_.assign(cols.size(), 0.0);
+  layout_ = std::make_unique<RuntimeLog>();
+  log_ = std::make_unique<CsvLog>(path, layout_->layout.names());
+  row_.assign(layout_->layout.size(), 0.0);
 }
 
 void RobotRuntime::open_events(const std::string& path, bool echo) {
@@ -82,51 +141,29 @@ bool RobotRuntime::try_connect(double t, const char* why) {
   return ok;
 }
 
-void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame& f, const CycleResult& r, bool sent,
-                             double late, double compute, bool overrun, long skipped) {
+void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame& f, const RobotCycleResult& r,
+                             bool sent, double late, double compute, bool overrun, long skipped) {
   if (!log_) return;
   const Estimate& est = cycle_.estimate();
+  const RuntimeLog& c = *layout_;
   double* row = row_.data();
-  fill_base_row(t_mission, est.x.x, r.achieved, r.command, row);
-  double* p = row + kBaseLogColumns;
-  const Eigen::Vector4d& P = r.reference.P;
-  *p++ = P[0];
-  *p++ = P[1];
-  *p++ = P[2];
-  *p++ = P[3];
-  *p++ = r.errors.e_rho;
-  *p++ = r.errors.e_z;
-  *p++ = r.errors.e_theta;
-  *p++ = r.errors.xi;
-  *p++ = r.errors.e_psi;
-  *p++ = euler_domain_left(est.x.x[kTheta]) ? 1.0 : 0.0;
-  auto meas = [&](SensorChannel c, double v) { return f.ok(c) ? v : kNaN; };
-  *p++ = t_clock;
-  *p++ = monotonic_now() - wall0_;
-  *p++ = meas(SensorChannel::kDepth, f.depth);
-  for (int i = 0; i < 3; ++i) *p++ = meas(SensorChannel::kAttitude, f.rpy[i]);
-  for (int i = 0; i < 3; ++i) *p++ = meas(SensorChannel::kRates, f.w_B[i]);
-  const bool tag = f.ok(SensorChannel::kTags) && f.n_tags > 0;
-  *p++ = f.ok(SensorChannel::kTags) ? static_cast<double>(f.n_tags) : kNaN;
-  for (int i = 0; i < 3; ++i) *p++ = tag ? f.tags[0].p_I[i] : kNaN;
-  *p++ = tag ? f.tags[0].psi : kNaN;
-  for (int i = 0; i < kNumSensorChannels; ++i) *p++ = static_cast<double>(f.status[static_cast<std::size_t>(i)]);
-  *p++ = r.controller_ran ? r.controller_output.m0 : kNaN;
-  *p++ = r.controller_ran ? r.controller_output.rp1 : kNaN;
-  *p++ = r.controller_ran ? r.controller_output.delta : kNaN;
-  *p++ = r.actuators.mass_pct;
-  *p++ = r.actuators.pump_pct;
-  *p++ = r.actuators.servo_deg;
-  *p++ = sent ? 1.0 : 0.0;
-  *p++ = static_cast<double>(cycle_.failsafe().reason());
-  *p++ = link_.connected() ? 1.0 : 0.0;
-  *p++ = static_cast<double>(link_.owed());
-  for (int i = 0; i < 4; ++i) *p++ = est.sigma[i];
-  *p++ = est.health.dead_reckoning ? 1.0 : 0.0;
-  *p++ = late;
-  *p++ = compute;
-  *p++ = overrun ? 1.0 : 0.0;
-  *p++ = static_cast<double>(skipped);
+  c.base.fill(row, t_mission, est.x.x, r.achieved, r.command);
+  c.tracking.fill(row, r.reference, r.errors, euler_domain_left(est.x.x[kTheta]));
+  row[c.t_clock] = t_clock;
+  row[c.t_wall] = monotonic_now() - wall0_;
+  c.replies.fill(row, f);
+  c.controller.fill(row, r.controller_ran ? r.controller_output : Input{kNaN, kNaN, kNaN});
+  c.actuators.fill(row, r.actuators);
+  row[c.sent] = sent ? 1.0 : 0.0;
+  row[c.failsafe] = static_cast<double>(cycle_.failsafe().reason());
+  row[c.connected] = link_.connected() ? 1.0 : 0.0;
+  row[c.owed] = static_cast<double>(link_.owed());
+  for (std::size_t i = 0; i < 4; ++i) row[c.sigma[i]] = est.sigma[static_cast<Eigen::Index>(i)];
+  row[c.dead_reckoning] = est.health.dead_reckoning ? 1.0 : 0.0;
+  row[c.late] = late;
+  row[c.compute] = compute;
+  row[c.overrun] = overrun ? 1.0 : 0.0;
+  row[c.skipped] = static_cast<double>(skipped);
   if (log_failed_) return;
   try {
     log_->write_row(row, row_.size());
@@ -169,7 +206,6 @@ RobotRuntime::ConnectResult RobotRuntime::connect_with_clock(double t, const cha
 }
 
 RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::atomic<int>& stop) {
-  static_assert(kNumOwn == 38, "update docs/robot.md when the log changes");
   RuntimeResult res;
   const double period = 1.0 / settings_.rate;
   wall0_ = monotonic_now();
@@ -284,7 +320,7 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     } else {
       frame.reset_status();
     }
-    const CycleResult& r = cycle_.step(t_cycle, first ? 0.0 : t_cycle - t_prev, frame, connected);
+    const RobotCycleResult& r = cycle_.step(t_cycle, first ? 0.0 : t_cycle - t_prev, frame, connected);
     if (cycle_.failsafe().active() && announced == FailsafeReason::kNone) {
       announced = cycle_.failsafe().reason();
       event(t_cycle, std::string("failsafe ") + failsafe_reason_name(announced) + ": " + cycle_.failsafe().message() +

@@ -10,8 +10,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "glidetrack/integration/plant_step.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 
 namespace glidetrack {
 
@@ -37,6 +36,14 @@ bool parse_fault_kind(std::string_view name, FaultKind& out) {
     }
   }
   return false;
+}
+
+PlantSettings SimRobotServer::plant_settings(const SimServerSettings& s, const ActuatorWiring& w) {
+  validate(s);
+  PlantSettings p;
+  p.dt = s.dt;
+  p.limits = w.limits;
+  return p;
 }
 
 void validate(const SimServerSettings& s) {
@@ -73,13 +80,10 @@ SimRobotServer::SimRobotServer(const GliderModel& model, const ActuatorWiring& w
       wiring_(wiring),
       sensors_(sensors, tank, sensor_seed),
       settings_(std::move(settings)),
-      x_(x0),
-      xq_(plant_state(x0)),
-      achieved_(u0),
-      command_(u0),
+      plant_(model_, plant_settings(settings_, wiring_)),
       garbage_rng_(Rng::stream(settings_.seed, 0x6761726261676500ULL)) {
-  validate(settings_);
   validate(wiring_);
+  plant_.reset(x0, u0);
   listener_ = TcpListener::loopback(port);
   command_raw_ = to_robot(wiring_, u0);
   std::fill(std::begin(fault_end_), std::end(fault_end_), -1.0);
@@ -105,10 +109,19 @@ std::size_t SimRobotServer::pending_replies() const {
   return n;
 }
 
+// The plant log: the base columns, the command in the robot's units, the active faults (bit k
+// for FaultKind k) and the number of clients.
+struct SimRobotServer::PlantLog {
+  LogLayout layout;
+  BaseColumns base = BaseColumns::add(layout);
+  std::size_t mass = layout.add("mass_pct_cmd"), pump = layout.add("pump_pct_cmd"), servo = layout.add("servo_deg_cmd");
+  std::size_t faults = layout.add("faults"), clients = layout.add("clients");
+  LogRow row{layout};
+};
+
 void SimRobotServer::open_log(const std::string& path) {
-  std::vector<std::string> cols = base_log_columns();
-  for (const char* c : {"mass_pct_cmd", "pump_pct_cmd", "servo_deg_cmd", "faults", "clients"}) cols.emplace_back(c);
-  log_ = std::make_unique<CsvLog>(path, cols);
+  plant_log_ = std::make_unique<PlantLog>();
+  log_ = std::make_unique<CsvLog>(path, plant_log_->layout.names());
   log_index_ = 0;
   maybe_log();
 }
@@ -134,27 +147,24 @@ void SimRobotServer::event(const std::string& text) {
 void SimRobotServer::maybe_log() {
   if (!log_) return;
   while (t_ >= static_cast<double>(log_index_) * settings_.log_period - 1e-9 * settings_.dt) {
-    double row[kBaseLogColumns + 5];
-    fill_base_row(t_, x_, achieved_, command_, row);
+    const PlantLog& c = *plant_log_;
+    double* row = plant_log_->row.data();
+    c.base.fill(row, t_, plant_.state(), plant_.achieved(), plant_.command());
     double mask = 0.0;
     for (int k = 0; k < kNumFaultKinds; ++k)
       if (active(static_cast<FaultKind>(k))) mask += static_cast<double>(1 << k);
-    row[kBaseLogColumns + 0] = command_raw_.mass_pct;
-    row[kBaseLogColumns + 1] = command_raw_.pump_pct;
-    row[kBaseLogColumns + 2] = command_raw_.servo_deg;
-    row[kBaseLogColumns + 3] = mask;
-    row[kBaseLogColumns + 4] = static_cast<double>(clients_.size());
-    log_->write_row(row, kBaseLogColumns + 5);
+    row[c.mass] = command_raw_.mass_pct;
+    row[c.pump] = command_raw_.pump_pct;
+    row[c.servo] = command_raw_.servo_deg;
+    row[c.faults] = mask;
+    row[c.clients] = static_cast<double>(clients_.size());
+    log_->write_row(row, plant_log_->row.size());
     ++log_index_;
   }
 }
 
 void SimRobotServer::plant_step(double h) {
-  // The loop body of run_simulation(): actuators move toward the command, then one RK4 step
-  // of the plant with the achieved inputs held.
-  achieved_ = actuator_step(wiring_.limits, achieved_, command_, h);
-  rk4_plant_step(model_, achieved_, xq_, h);
-  x_ = euler_state(xq_, x_);
+  plant_.step(t_, h);
   t_ += h;
   while (next_scheduled_ < schedule_.size() && schedule_[next_scheduled_].at <= t_ + 1e-9 * settings_.dt) {
     start_fault(schedule_[next_scheduled_++]);
@@ -231,7 +241,7 @@ void SimRobotServer::expire_faults() {
 
 void SimRobotServer::sample_sensors() {
   if (sampled_ && t_ == t_sampled_) return;
-  const MeasurementBundle& y = sensors_.sample(t_, x_);
+  const MeasurementBundle& y = sensors_.sample(t_, plant_.state());
   if (y.imu.valid) imu_ = y.imu;
   if (y.depth.valid) depth_ = y.depth;
   if (y.camera.valid) {
@@ -294,7 +304,7 @@ std::size_t SimRobotServer::format_channel(SensorChannel ch, char* buf, std::siz
       return format_numbers(v, n, digits, buf, cap);
     }
     case SensorChannel::kInputs: {
-      const RobotActuators a = to_robot(wiring_, achieved_);
+      const RobotActuators a = to_robot(wiring_, plant_.achieved());
       const double v[3] = {nan ? q : a.mass_pct, nan ? q : a.pump_pct, nan ? q : a.servo_deg};
       return format_numbers(v, 3, digits, buf, cap);
     }
@@ -369,7 +379,7 @@ void SimRobotServer::handle_line(Client& c, std::string_view line) {
       a.pump_pct = std::clamp(a.pump_pct, 0.0, 100.0);
       a.servo_deg = std::clamp(a.servo_deg, wiring_.servo.min_deg, wiring_.servo.max_deg);
       command_raw_ = a;
-      command_ = from_robot(wiring_, a);
+      plant_.set_command(from_robot(wiring_, a));
       ++stats_.commands;
       return;
     }

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
+#include "glidetrack/loop/plant_simulator.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/kinematics.h"
@@ -23,23 +26,25 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* const kMetricNames[] = {"e_z", "e_rho", "e_theta", "xi"};
+// The trial's water current draws from this stream of the trial's seed; the sensors draw from
+// theirs (SensorStreamId, 1 to 4).
+constexpr std::uint64_t kCurrentStream = 1000;
 
 TrackingErrors errors_of(const Vector12& x, const ReferenceSample& r, const ErrorSettings& s) {
   return tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], r.P[0], r.P[1], r.P[2], r.P[3], s);
 }
 
-// Keeps the newest IMU and depth samples and every camera fix that arrived since the last
-// estimator update (up to kMaxTagFixes).
-void merge(MeasurementBundle& into, const MeasurementBundle& b) {
-  if (b.imu.valid) into.imu = b.imu;
-  if (b.depth.valid) into.depth = b.depth;
-  if (b.camera.valid) {
-    into.camera.valid = true;
-    into.camera.t = b.camera.t;
-    for (int i = 0; i < b.camera.count && into.camera.count < kMaxTagFixes; ++i)
-      into.camera.fixes[static_cast<std::size_t>(into.camera.count++)] = b.camera.fixes[static_cast<std::size_t>(i)];
-  }
-}
+// The columns of a trial log (experiment_log_columns()), made only for a trial that logs.
+struct TrialLog {
+  LogLayout layout;
+  BaseColumns base = BaseColumns::add(layout);
+  TrackingColumns tracking = TrackingColumns::add(layout);
+  StateColumns estimate = StateColumns::add(layout, "_hat");
+  MeasurementColumns measurements = MeasurementColumns::add(layout);
+  EstimatorHealthColumns health = EstimatorHealthColumns::add(layout);
+  CurrentColumns current = CurrentColumns::add(layout);
+  LogRow row{layout};
+};
 
 double metric(const TrackingMetrics& m, const std::string& name) {
   if (name == "e_z") return m.e_z;
@@ -57,16 +62,7 @@ std::string fmt(double v, int digits = 4) {
 
 }  // namespace
 
-std::vector<std::string> experiment_log_columns() {
-  std::vector<std::string> c = tracking_log_columns();
-  for (const char* n :
-       {"x_hat",          "y_hat",          "z_hat",     "phi_hat",   "theta_hat", "psi_hat", "v1_hat",
-        "v2_hat",         "v3_hat",         "w1_hat",    "w2_hat",    "w3_hat",    "imu_phi", "imu_theta",
-        "imu_psi",        "depth_meas",     "tag_count", "tag_x",     "tag_y",     "tag_z",   "tag_psi",
-        "dead_reckoning", "time_since_tag", "current_x", "current_y", "current_z"})
-    c.emplace_back(n);
-  return c;
-}
+std::vector<std::string> experiment_log_columns() { return TrialLog().layout.names(); }
 
 Eigen::Matrix<double, 3, 12> CommandSensitivity::rms() const {
   if (samples == 0) return Eigen::Matrix<double, 3, 12>::Zero();
@@ -98,11 +94,17 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
   if (!st.sim.current_I.isZero(0.0))
     throw std::invalid_argument("an experiment trial's current is ExperimentSettings::current; sim.current_I must be zero");
   const GliderModel model(st.model);
-  const GliderModel plant(st.plant);
+  const GliderModel plant_model(st.plant);
   Estimator estimator(model, st.estimator);
   SensorSuite sensors(st.sensors, st.tank, seed);
-  Rng current_rng = Rng::stream(seed, 1000);
-  controller.reset();
+  ControlCycle cycle(controller, reference, st.sim.limits, st.sim.control_period, &estimator, st.feedback);
+  PlantSimulator plant(plant_model, PlantSettings::of(st.sim),
+                       WaterCurrent(st.current, Rng::stream(seed, kCurrentStream), st.sim.dt));
+  std::optional<TrialLog> trial_log;
+  if (log) {
+    trial_log.emplace();
+    if (log->columns() != trial_log->row.size()) throw std::invalid_argument("run_trial: log has the wrong columns");
+  }
 
   // Start at P_d(0), level, heading along the reference's horizontal velocity.
   const ReferenceSample r0 = reference.sample(0.0);
@@ -110,103 +112,58 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
   truth.x.head<3>() = r0.P.head<3>();
   truth.x[kPsi] = std::hypot(r0.P_dot[0], r0.P_dot[1]) > 0.0 ? std::atan2(r0.P_dot[1], r0.P_dot[0]) : 0.0;
   truth.x.segment<3>(6) = st.initial_v_B;
-  estimator.reset(truth, 0.0);
+  cycle.reset(truth, Input{});
+  plant.reset(truth.x, Input{});
 
-  Eigen::Vector3d current = st.current.kind == CurrentModel::Kind::kNone ? Eigen::Vector3d::Zero() : st.current.mean;
-  if (st.current.kind == CurrentModel::Kind::kGaussMarkov)
-    for (int i = 0; i < 3; ++i) current[i] += st.current.sigma[i] * current_rng.normal();
-  const double gm_a = std::exp(-st.sim.dt / st.current.tau);
-  const double gm_b = std::sqrt(1.0 - gm_a * gm_a);
-
-  const int substeps = substeps_per_control(st.sim);
   const double period = st.sim.control_period;
-  const long n_control = control_periods(st.sim);
   TrackingMetricsAccumulator acc_truth, acc_est;
   ActuatorUseAccumulator acc_use(st.sim.limits);
   double s_pos = 0.0;
   Vector12 s_err = Vector12::Zero();
   TrialMetrics out;
-  Input achieved, command;
-  MeasurementBundle pending;
-  pending.clear();
-  const std::size_t n_cols = kBaseLogColumns + 10 + 26;
-  double row[kBaseLogColumns + 10 + 26];
-  Vector13 truth_q = plant_state(truth.x);
-  bool passed_limit = false;  // the true attitude reached the Euler-angle limit since the last cycle
-  if (log && log->columns() != n_cols) throw std::invalid_argument("run_trial: log has the wrong columns");
-
-  for (long k = 0; k <= n_control; ++k) {
-    check_interrupt();  // a stop request ends the trial between whole control steps
-    const double t = static_cast<double>(k) * period;
-    if (const int bad = first_non_finite(truth.x); bad >= 0) {
-      out.message = std::string("non-finite state ") + kStateNames[bad] + " at t = " + std::to_string(t) + " s";
-      break;
-    }
-    merge(pending, sensors.sample(t, truth.x));
-    // The observer runs on the inputs the actuators report (position feedback, Sec. 5.1).
-    const Estimate& est = estimator.update(pending, achieved, k == 0 ? 0.0 : period);
-    const ReferenceSample ref = reference.sample(t);
-    const State& fed = st.feedback == Feedback::kTruth ? truth : est.x;
-    const ControlContext ctx{achieved, period};
+  long k = 0;
+  // At each control instant the sensors sample the plant, the estimator fuses what arrived since
+  // the last one (the sensors sample between the instants too), and the controller acts on the
+  // estimate, with the inputs the actuators report (position feedback, Sec. 5.1).
+  auto policy = [&](double t, const Vector12& x, const Input& achieved) {
+    truth.x = x;
+    cycle.receive(sensors.sample(t, x));
+    cycle.observe(k == 0 ? 0.0 : period, achieved, &truth);
     if (sensitivity && k % std::max(1, sensitivity->stride) == 0)
-      sensitivity->add(controller, fed, ref, t, ctx);
-    command = controller.compute(fed, ref, t, ctx);
-    if (!(std::isfinite(command.m0) && std::isfinite(command.rp1) && std::isfinite(command.delta))) {
-      out.message = "non-finite command at t = " + std::to_string(t) + " s";
-      break;
-    }
-    const TrackingErrors e = errors_of(truth.x, ref, st.metric_errors);
-    const bool euler_limit = passed_limit || euler_domain_left(truth.x[kTheta]) || euler_domain_left(est.x.x[kTheta]);
+      sensitivity->add(cycle.controller(), cycle.fed(), reference.sample(t), t, ControlContext{achieved, period});
+    ++k;
+    return cycle.act(t, achieved).command;
+  };
+  auto sink = [&](double t, const Vector12& x, const Input& achieved, const Input& command, bool plant_limit) {
+    const Estimate& est = estimator.estimate();
+    const ReferenceSample& ref = cycle.result().reference;
+    const TrackingErrors e = errors_of(x, ref, st.metric_errors);
+    const bool euler_limit = plant_limit || euler_domain_left(est.x.x[kTheta]);
     if (euler_limit) ++out.euler_limit_samples;
-    passed_limit = false;
     acc_truth.add(e);
     acc_est.add(errors_of(est.x.x, ref, st.metric_errors));
-    s_pos += (est.x.x.head<3>() - truth.x.head<3>()).squaredNorm();
-    Vector12 err = est.x.x - truth.x;
+    s_pos += (est.x.x.head<3>() - x.head<3>()).squaredNorm();
+    Vector12 err = est.x.x - x;
     for (int a = kPhi; a <= kPsi; ++a) err[a] = wrap_angle(err[a]);
     s_err += err.cwiseAbs2();
     acc_use.add(t, achieved);
-    out.max_abs_theta = std::max(out.max_abs_theta, std::abs(truth.x[kTheta]));
+    out.max_abs_theta = std::max(out.max_abs_theta, std::abs(x[kTheta]));
     if (est.health.dead_reckoning) ++out.dead_reckoning_samples;
-    if (log) {
-      fill_base_row(t, truth.x, achieved, command, row);
-      double* r = row + kBaseLogColumns;
-      const double tail[] = {ref.P[0], ref.P[1],  ref.P[2], ref.P[3], e.e_rho,
-                             e.e_z,    e.e_theta, e.xi,     e.e_psi,  euler_limit ? 1.0 : 0.0};
-      for (double v : tail) *r++ = v;
-      for (int i = 0; i < 12; ++i) *r++ = est.x.x[i];
-      const bool imu = pending.imu.valid, depth = pending.depth.valid, tag = pending.camera.count > 0;
-      *r++ = imu ? pending.imu.euler[0] : kNaN;
-      *r++ = imu ? pending.imu.euler[1] : kNaN;
-      *r++ = imu ? pending.imu.euler[2] : kNaN;
-      *r++ = depth ? pending.depth.z : kNaN;
-      *r++ = static_cast<double>(pending.camera.count);
-      *r++ = tag ? pending.camera.fixes[0].p_I[0] : kNaN;
-      *r++ = tag ? pending.camera.fixes[0].p_I[1] : kNaN;
-      *r++ = tag ? pending.camera.fixes[0].p_I[2] : kNaN;
-      *r++ = tag ? pending.camera.fixes[0].psi : kNaN;
-      *r++ = est.health.dead_reckoning ? 1.0 : 0.0;
-      *r++ = est.health.time_since_tag;
-      for (int i = 0; i < 3; ++i) *r++ = current[i];
-      log->write_row(row, n_cols);
+    if (trial_log) {
+      double* row = trial_log->row.data();
+      trial_log->base.fill(row, t, x, achieved, command);
+      trial_log->tracking.fill(row, ref, e, euler_limit);
+      trial_log->estimate.fill(row, est.x.x);
+      trial_log->measurements.fill(row, cycle.measurements());
+      trial_log->health.fill(row, est.health);
+      trial_log->current.fill(row, plant.current());
+      log->write_row(row, trial_log->row.size());
     }
-    pending.clear();
-    if (k == n_control) {
-      out.completed = true;
-      break;
-    }
-    for (int i = 0; i < substeps; ++i) {
-      achieved = actuator_step(st.sim.limits, achieved, command, st.sim.dt);
-      if (st.current.kind == CurrentModel::Kind::kGaussMarkov)
-        for (int a = 0; a < 3; ++a)
-          current[a] = st.current.mean[a] + gm_a * (current[a] - st.current.mean[a]) +
-                       gm_b * st.current.sigma[a] * current_rng.normal();
-      rk4_plant_step(plant, achieved, current, truth_q, st.sim.dt);
-      truth.x = euler_state(truth_q, truth.x);
-      passed_limit = passed_limit || euler_domain_left(truth_q);
-      if (i + 1 < substeps) merge(pending, sensors.sample(t + (i + 1) * st.sim.dt, truth.x));
-    }
-  }
+  };
+  const SimulationResult run = run_loop(plant, st.sim, policy, sink,
+                                        [&](double ti) { cycle.receive(sensors.sample(ti, plant.state())); });
+  out.completed = run.reason == StopReason::kCompleted;
+  out.message = run.message;
   out.truth = acc_truth.result();
   out.estimated = acc_est.result();
   out.actuators = acc_use.result();

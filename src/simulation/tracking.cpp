@@ -1,20 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/simulation/tracking.h"
 
-#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/control_cycle.h"
+#include "glidetrack/loop/log_layout.h"
 
 namespace glidetrack {
-
-std::vector<std::string> tracking_log_columns() {
-  std::vector<std::string> c = base_log_columns();
-  for (const char* n : {"x_d", "y_d", "z_d", "theta_d", "e_rho", "e_z", "e_theta", "xi", "e_psi", "euler_limit"})
-    c.emplace_back(n);
-  return c;
-}
 
 void TrackingMetricsAccumulator::add(const TrackingErrors& e) {
   s_ez_ += e.e_z * e.e_z;
@@ -44,49 +38,50 @@ TrackingMetrics TrackingMetricsAccumulator::result() const {
 
 namespace {
 
-constexpr std::size_t kColumns = kBaseLogColumns + 10;
+// The columns of a tracking log, made only for a run that logs: a run without a log allocates nothing.
+struct TrackingLog {
+  LogLayout layout;
+  BaseColumns base = BaseColumns::add(layout);
+  TrackingColumns tracking = TrackingColumns::add(layout);
+  LogRow row{layout};
+};
 
-// The closed loop of both run_tracking() overloads; `write_row(row)` receives every log row, or
-// nothing when `logging` is false.
+// The closed loop of both run_tracking() overloads: the plant and a control cycle fed the true
+// state. `write_row(row)` receives every log row, or nothing when `logging` is false.
 template <typename WriteRow>
-TrackingResult track(const GliderModel& plant, Controller& controller, const Reference& reference,
+TrackingResult track(const GliderModel& plant_model, Controller& controller, const Reference& reference,
                      const TrackingRunSettings& settings, bool logging, WriteRow&& write_row) {
-  controller.reset();
-  std::array<double, kColumns> row{};
+  std::optional<TrackingLog> log;
+  if (logging) log.emplace();
   TrackingMetricsAccumulator metrics;
   ActuatorUseAccumulator use(settings.sim.limits);
-  ReferenceSample ref;
-  const double period = settings.sim.control_period;
+  ControlCycle cycle(controller, reference, settings.sim.limits, settings.sim.control_period);
+  PlantSimulator plant(plant_model, PlantSettings::of(settings.sim),
+                       WaterCurrent(CurrentModel::steady(settings.sim.current_I), Rng(), settings.sim.dt));
+  State truth;
+  truth.x = settings.x0;
+  cycle.reset(truth, settings.u0);
+  plant.reset(settings.x0, settings.u0);
 
   auto policy = [&](double t, const Vector12& x, const Input& achieved) {
-    ref = reference.sample(t);
-    State s;
-    s.x = x;
-    return controller.compute(s, ref, t, ControlContext{achieved, period});
+    truth.x = x;
+    cycle.observe(0.0, achieved, &truth);
+    return cycle.act(t, achieved).command;
   };
   auto sink = [&](double t, const Vector12& x, const Input& achieved, const Input& cmd, bool euler_limit) {
+    const ReferenceSample& ref = cycle.result().reference;
     const TrackingErrors e = tracking_errors(x[kX], x[kY], x[kZ], x[kTheta], x[kPsi], ref.P[0], ref.P[1], ref.P[2],
                                              ref.P[3], settings.metric_errors);
     metrics.add(e);
     use.add(t, achieved);
-    if (logging) {
-      fill_base_row(t, x, achieved, cmd, row.data());
-      double* r = row.data() + kBaseLogColumns;
-      r[0] = ref.P[0];
-      r[1] = ref.P[1];
-      r[2] = ref.P[2];
-      r[3] = ref.P[3];
-      r[4] = e.e_rho;
-      r[5] = e.e_z;
-      r[6] = e.e_theta;
-      r[7] = e.xi;
-      r[8] = e.e_psi;
-      r[9] = euler_limit ? 1.0 : 0.0;
-      write_row(row);
+    if (log) {
+      log->base.fill(log->row.data(), t, x, achieved, cmd);
+      log->tracking.fill(log->row.data(), ref, e, euler_limit);
+      write_row(log->row);
     }
   };
   TrackingResult out;
-  out.run = run_simulation(plant, settings.sim, settings.x0, settings.u0, policy, sink);
+  out.run = run_loop(plant, settings.sim, policy, sink, [](double) {});
   out.metrics = metrics.result();
   out.actuators = use.result();
   return out;
@@ -97,18 +92,18 @@ TrackingResult track(const GliderModel& plant, Controller& controller, const Ref
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
                             const TrackingRunSettings& settings, CsvLog* log) {
   TrackingResult out = track(plant, controller, reference, settings, log != nullptr,
-                             [&](const std::array<double, kColumns>& row) { log->write_row(row.data(), row.size()); });
+                             [&](const LogRow& row) { log->write_row(row.data(), row.size()); });
   if (log) log->flush();
   return out;
 }
 
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
                             const TrackingRunSettings& settings, std::vector<double>& rows) {
+  const std::size_t columns = tracking_log_columns().size();
   rows.clear();
-  rows.reserve(static_cast<std::size_t>(control_periods(settings.sim) + 1) * kColumns);
-  return track(plant, controller, reference, settings, true, [&](const std::array<double, kColumns>& row) {
-    rows.insert(rows.end(), row.begin(), row.end());
-  });
+  rows.reserve(static_cast<std::size_t>(control_periods(settings.sim) + 1) * columns);
+  return track(plant, controller, reference, settings, true,
+               [&](const LogRow& row) { rows.insert(rows.end(), row.data(), row.data() + row.size()); });
 }
 
 }  // namespace glidetrack

@@ -20,7 +20,7 @@
 #include "glidetrack/integration/rk4.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/model/glider_model.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/control/backstepping.h"
 #include "glidetrack/control/pid.h"
 #include "glidetrack/references/paper_references.h"

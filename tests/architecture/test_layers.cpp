@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The library's folders are layers, and includes point down only (docs/notation.md and the
 // README map them):
-//   app -> simulation, identification, robot -> control, estimation, references -> io
+//   app -> simulation, identification, robot -> loop -> control, estimation, references -> io
 //       -> integration, actuators -> model;   util is used by any layer and uses none.
+// loop/ holds the two pieces every closed loop is made of (the plant simulator and the control
+// cycle), the simulation loop, and the log layout.
 // Code that a lower layer needs belongs in that lower layer. The check reads every header and
 // source file of the library and the CLI.
 #include <gtest/gtest.h>
@@ -20,7 +22,8 @@ const std::map<std::string, int>& layer_of() {
   static const std::map<std::string, int> layers = {
       {"util", -1},       {"model", 0},         {"actuators", 1},  {"integration", 1},
       {"io", 2},          {"references", 3},    {"control", 3},    {"estimation", 3},
-      {"simulation", 4},  {"identification", 4}, {"robot", 4},     {"app", 5},
+      {"loop", 4},        {"simulation", 5},    {"identification", 5}, {"robot", 5},
+      {"app", 6},
   };
   return layers;
 }
@@ -29,8 +32,8 @@ const std::map<std::string, int>& layer_of() {
 // glide against the actuator limits, and the scenario reader builds the simulation settings.
 const std::set<std::string> kKnownUpward = {
     "model/steady_glide.h -> actuators/actuators.h",
-    "io/scenario_file.h -> simulation/input_schedule.h",
-    "io/scenario_file.h -> simulation/simulation.h",
+    "io/scenario_file.h -> loop/input_schedule.h",
+    "io/scenario_file.h -> loop/simulation_settings.h",
 };
 
 struct Edge {

@@ -8,7 +8,7 @@
 
 #include "cli_run.h"
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/io/log_columns.h"
+#include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/io/vehicle_file.h"

@@ -19,7 +19,7 @@
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 
 namespace glidetrack::test {
 

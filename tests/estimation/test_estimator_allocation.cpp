@@ -30,12 +30,12 @@ TEST(EstimatorAllocation, SensingAndEstimatorUpdatesAllocateNothing) {
     SensorSuite sensors(default_sensors(), paper_tank(), 5);
     Estimator est(plant, params);
     const YoYoSpiral spiral;
-    Vector12 x = spiral.initial_state(plant);
-    Vector13 xq = plant_state(x);
     State s0;
-    s0.x = x;
+    s0.x = spiral.initial_state(plant);
     est.reset(s0);
     const Input u = spiral.at(0.0);
+    PlantSimulator sim(plant, PlantSettings{});
+    sim.reset(s0.x, u);
     int fixes = 0, dead_reckoning = 0;
     long allocations = 0;
     {
@@ -43,14 +43,13 @@ TEST(EstimatorAllocation, SensingAndEstimatorUpdatesAllocateNothing) {
       AllocationCounter c;
       for (int k = 0; k < 2000; ++k) {
         const double t = 0.1 * k;
-        MeasurementBundle y = sensors.sample(t, x);
+        MeasurementBundle y = sensors.sample(t, sim.state());
         if (k % 500 > 400) y.camera.valid = false;  // gaps, to exercise dead reckoning
         if (k % 97 == 0) y.imu.euler[0] = std::nan("");
         const Estimate& e = est.update(y, u, 0.1);
         fixes += e.health.tags_accepted;
         dead_reckoning += e.health.dead_reckoning;
-        for (int i = 0; i < 10; ++i) rk4_plant_step(plant, u, xq, 0.01);
-        x = euler_state(xq, x);
+        sim.advance(t, 10);
       }
       allocations = c.count();
     }

@@ -2,7 +2,7 @@
 // Piecewise-constant open-loop schedules.
 #include <gtest/gtest.h>
 
-#include "glidetrack/simulation/input_schedule.h"
+#include "glidetrack/loop/input_schedule.h"
 
 #include <cmath>
 #include <vector>

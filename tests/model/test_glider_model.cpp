@@ -8,7 +8,7 @@
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 
 using namespace glidetrack;
 

@@ -20,7 +20,7 @@
 #include "glidetrack/model/attitude.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/plant_state.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 #include "glidetrack/simulation/study.h"
 #include "glidetrack/util/random.h"
 

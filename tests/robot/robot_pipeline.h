@@ -8,7 +8,7 @@
 #include "glidetrack/control/controller_config.h"
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/references/paper_references.h"
-#include "glidetrack/robot/control_cycle.h"
+#include "glidetrack/robot/robot_cycle.h"
 #include "robot_test_util.h"
 
 namespace glidetrack::test {
@@ -20,7 +20,7 @@ struct Pipeline {
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Reference> reference = make_named_reference("eq21");
   FailsafeMonitor failsafe;
-  ControlCycle cycle;
+  RobotCycle cycle;
 
   explicit Pipeline(const FailsafeSettings& fs = {}, const std::string& preset = "proposed")
       : controller(make(preset, model)),

@@ -10,7 +10,7 @@
 // actuators, RK4 of the plant at the server's step), its sensors (SensorSuite, the server's
 // seed) and its replies (sensors sampled once per cycle, the newest IMU and depth sample held,
 // each camera frame reported once, numbers printed with the server's reply digits), parsed by
-// the runtime's protocol into the runtime's ControlCycle, and each command formatted and
+// the runtime's protocol into the runtime's RobotCycle, and each command formatted and
 // applied as the server applies it.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/robot/robot_config.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 #include "robot_configs.h"
 #include "robot_pipeline.h"
 
@@ -74,7 +74,7 @@ Track fly_in_process(const std::string& sim_yaml_path, const std::string& run_ya
   FailsafeMonitor failsafe(rc.failsafe);
   const TextProtocol protocol(rc.protocol);
   const double period = 1.0 / rc.runtime.rate;
-  ControlCycle cycle(estimator, *controller, *rc.reference, rc.wiring, failsafe, rc.runtime.metric_errors, period);
+  RobotCycle cycle(estimator, *controller, *rc.reference, rc.wiring, failsafe, rc.runtime.metric_errors, period);
   State launch;
   launch.x = rc.launch.x;
   cycle.reset(launch, rc.launch.achieved);
@@ -129,7 +129,7 @@ Track fly_in_process(const std::string& sim_yaml_path, const std::string& run_ya
     const double inputs[3] = {a.mass_pct, a.pump_pct, a.servo_deg};
     reply(SensorChannel::kInputs, inputs, 3, true);
     // The runtime's cycle at mission time t.
-    const CycleResult& r = cycle.step(t, first ? 0.0 : t - t_prev, frame, true);
+    const RobotCycleResult& r = cycle.step(t, first ? 0.0 : t - t_prev, frame, true);
     first = false;
     t_prev = t;
     // Its command on the wire, applied as the server applies it.

@@ -79,7 +79,7 @@ TEST(RobotAllocation, ReadEstimateControlAndCommandAllocateNothing) {
     for (int k = 1; k <= 500; ++k) {
       if (link.read_sensors(kAllChannels, frame) != IoStatus::kOk) break;
       ok += frame.ok(SensorChannel::kDepth) && frame.ok(SensorChannel::kTags);
-      const CycleResult& r = p.cycle.step(0.1 * k, 0.1, frame, true);
+      const RobotCycleResult& r = p.cycle.step(0.1 * k, 0.1, frame, true);
       link.send_command(r.actuators);
     }
     allocations = c.count();

@@ -11,7 +11,7 @@
 
 #include "glidetrack/model/vehicle_params.h"
 #include "glidetrack/simulation/experiment.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/run_loop.h"
 
 using namespace glidetrack;
 

@@ -43,6 +43,11 @@ Input actuator_step(const ActuatorLimits& limits, const Input& achieved, const I
 /// Input clamped into the ranges (no rate limit).
 Input clamp_to_range(const ActuatorLimits& limits, const Input& u);
 
+/// The safe input (docs/robot.md, "Failsafe"): positive buoyancy to surface -- m0 at its
+/// minimum, i.e. the most buoyant pump position -- with the movable mass and the tail centred
+/// (rp1 = 0, delta = 0), each clamped into its range.
+Input safe_input(const ActuatorLimits& limits);
+
 /// Sec. 5.1 maps between normalised actuator positions mu in [0, 1] and physical inputs.
 double m0_from_mu(const ActuatorMap& map, double mu);
 double mu_from_m0(const ActuatorMap& map, double m0);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Logged open-loop manoeuvres used for trajectory identification (Sec. 5.2): the log.csv
-// that `glidetrack simulate` writes (io/log_columns.h) or a user's own data in that format,
+// that `glidetrack simulate` writes (loop/log_layout.h) or a user's own data in that format,
 //   t,x,y,z,phi,theta,psi,v1,v2,v3,w1,w2,w3,m0,rp1,delta,m0_cmd,rp1_cmd,delta_cmd
 // t [s]; position in the inertial NED frame [m]; ZYX Euler angles [rad]; body velocity
 // [m/s]; body rates [rad/s]; achieved inputs m0 [kg], rp1 [m], delta [rad].

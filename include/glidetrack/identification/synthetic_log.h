@@ -27,7 +27,7 @@ struct SyntheticLogOptions {
   bool body_velocity = false;  ///< also write v1, v2, v3 (noise-free); a robot rarely measures them
 };
 
-/// Simulates `scenario` and returns its log in the log.csv format (io/log_columns.h), without
+/// Simulates `scenario` and returns its log in the log.csv format (loop/log_layout.h), without
 /// v1..v3 unless asked, with noise on x, y, z, phi, theta, psi, w1, w2, w3. The inputs and
 /// commands are written exactly. Throws std::runtime_error if the simulation turns non-finite.
 CsvTable synthetic_log(const Scenario& scenario, const SyntheticLogOptions& options);

@@ -28,8 +28,8 @@
 
 #include "glidetrack/identification/flight_log.h"
 #include "glidetrack/model/vehicle_params.h"
-#include "glidetrack/simulation/input_schedule.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/input_schedule.h"
+#include "glidetrack/loop/run_loop.h"
 
 namespace glidetrack {
 

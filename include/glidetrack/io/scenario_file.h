@@ -24,8 +24,8 @@
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/model/vehicle_params.h"
-#include "glidetrack/simulation/input_schedule.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/input_schedule.h"
+#include "glidetrack/loop/simulation_settings.h"
 
 namespace glidetrack {
 
@@ -73,8 +73,5 @@ Scenario read_scenario(const ConfigNode& root);
 
 /// Loads and reads a scenario file (and the vehicle file it names).
 Scenario load_scenario_file(const std::string& path);
-
-/// "rk4" or "dopri5".
-const char* integrator_name(IntegratorKind kind);
 
 }  // namespace glidetrack

@@ -42,9 +42,4 @@ RobotActuators to_robot(const ActuatorWiring& w, const Input& u);
 /// The physical inputs of reported or commanded actuator positions (the inverse maps).
 Input from_robot(const ActuatorWiring& w, const RobotActuators& a);
 
-/// The failsafe input (docs/robot.md, "Failsafe"): positive buoyancy to surface -- m0 at its
-/// minimum, i.e. the most buoyant pump position -- with the movable mass and the tail centred
-/// (rp1 = 0, delta = 0), each clamped into its range.
-Input safe_input(const ActuatorLimits& limits);
-
 }  // namespace glidetrack

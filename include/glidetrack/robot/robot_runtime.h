@@ -2,7 +2,7 @@
 // The robot runtime: the 10 Hz loop of Sec. 5.3 on the robot's computer.
 //
 // Each cycle, on an absolute deadline grid (loop_timing.h):
-//   read sensors (one write of all reads, one read window) -> ControlCycle (estimate, control,
+//   read sensors (one write of all reads, one read window) -> RobotCycle (estimate, control,
 //   failsafe) -> send the actuator command -> log one row -> wait for the next deadline.
 //
 // Clock (docs/robot.md, "Shared clock"):
@@ -33,7 +33,7 @@
 #include <string>
 
 #include "glidetrack/io/csv_log.h"
-#include "glidetrack/robot/control_cycle.h"
+#include "glidetrack/robot/robot_cycle.h"
 #include "glidetrack/robot/loop_timing.h"
 #include "glidetrack/robot/robot_link.h"
 
@@ -87,10 +87,12 @@ struct RuntimeResult {
 /// (docs/robot.md, "Log").
 std::vector<std::string> runtime_log_columns();
 
+struct RuntimeLog;  // the log's columns (robot_runtime.cpp)
+
 class RobotRuntime {
  public:
   /// Keeps references to link and cycle, which must outlive the runtime.
-  RobotRuntime(RobotLink& link, ControlCycle& cycle, RuntimeSettings settings);
+  RobotRuntime(RobotLink& link, RobotCycle& cycle, RuntimeSettings settings);
   ~RobotRuntime();
 
   void open_log(const std::string& path);
@@ -109,12 +111,13 @@ class RobotRuntime {
   // Connects and, with the server clock, reads it: kRetry if the connection failed or was
   // closed before the reply, kFatal if the server has no usable clock (clock_error_ says why).
   ConnectResult connect_with_clock(double t, const char* why, ServerClock& clock);
-  void write_row(double t_mission, double t_clock, const SensorFrame& frame, const CycleResult& r, bool sent,
+  void write_row(double t_mission, double t_clock, const SensorFrame& frame, const RobotCycleResult& r, bool sent,
                  double late, double compute, bool overrun, long skipped);
 
   RobotLink& link_;
-  ControlCycle& cycle_;
+  RobotCycle& cycle_;
   RuntimeSettings settings_;
+  std::unique_ptr<RuntimeLog> layout_;
   std::unique_ptr<CsvLog> log_;
   std::vector<double> row_;
   std::FILE* events_ = nullptr;

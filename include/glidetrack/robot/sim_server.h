@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The simulated robot server: the text protocol of text_protocol.h on 127.0.0.1, backed by the
-// plant (GliderModel with rate- and range-limited actuators, RK4 of the quaternion plant at a
-// fixed step, as in simulation.h) and the sensor models of estimation/ (SensorSuite: rates, latencies, seeded
-// noise, AprilTag camera).
+// plant of every loop (loop/plant_simulator.h: the model, rate- and range-limited actuators, RK4
+// of the quaternion plant at a fixed step) and the sensor models of estimation/ (SensorSuite:
+// rates, latencies, seeded noise, AprilTag camera).
 //
 // Shared clock (docs/robot.md, "Shared clock"). The server owns simulated time t:
 //   stepped      t advances only on S,step,<dt>, -- the client paces the run, as fast as both
@@ -29,6 +29,7 @@
 
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/loop/plant_simulator.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/robot/actuator_wiring.h"
 #include "glidetrack/robot/faults.h"
@@ -102,9 +103,9 @@ class SimRobotServer {
   void poll_once(double max_wait);
 
   double time() const { return t_; }
-  const Vector12& state() const { return x_; }
-  const Input& achieved() const { return achieved_; }
-  const Input& command() const { return command_; }
+  const Vector12& state() const { return plant_.state(); }
+  const Input& achieved() const { return plant_.achieved(); }
+  const Input& command() const { return plant_.command(); }
   const SimServerStats& stats() const { return stats_; }
   int clients() const;
   /// Replies held back (delay fault) over every client; at most kMaxPendingReplies each.
@@ -137,18 +138,18 @@ class SimRobotServer {
   void event(const std::string& text);
   void flush_pending(double now);
 
+  struct PlantLog;
+  static PlantSettings plant_settings(const SimServerSettings& s, const ActuatorWiring& w);
+
   GliderModel model_;
   ActuatorWiring wiring_;
   SensorSuite sensors_;
   SimServerSettings settings_;
+  PlantSimulator plant_;  // of model_, with the wiring's actuator limits
   TcpListener listener_;
   std::vector<std::unique_ptr<Client>> clients_;
 
   double t_ = 0.0;
-  Vector12 x_;   // Euler-angle view of xq_, what the sensors see and the log records
-  Vector13 xq_;  // the plant's state
-  Input achieved_;
-  Input command_;
   RobotActuators command_raw_;
   double wall0_ = 0.0;
   long log_index_ = 0;
@@ -169,6 +170,7 @@ class SimRobotServer {
 
   Rng garbage_rng_;
   SimServerStats stats_;
+  std::unique_ptr<PlantLog> plant_log_;
   std::unique_ptr<CsvLog> log_;
   std::FILE* events_ = nullptr;
   bool echo_events_ = false;

@@ -19,25 +19,13 @@
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/io/json.h"
+#include "glidetrack/loop/control_cycle.h"
+#include "glidetrack/loop/water_current.h"
 #include "glidetrack/simulation/actuator_use.h"
 #include "glidetrack/simulation/plant.h"
 #include "glidetrack/simulation/tracking.h"
 
 namespace glidetrack {
-
-/// Water current in the inertial frame: constant, or a first-order Gauss-Markov process
-/// c_dot = -(c - mean)/tau + sqrt(2/tau) sigma w per axis.
-struct CurrentModel {
-  enum class Kind { kNone, kConstant, kGaussMarkov };
-  Kind kind = Kind::kNone;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();   ///< [m/s]
-  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  ///< stationary standard deviation [m/s], >= 0
-  double tau = 60.0;                                ///< correlation time [s], > 0
-};
-
-/// What the controller is fed: the estimator's output (the loop that would fly) or the true
-/// state (the simulation study's assumption), e.g. to separate estimation from model error.
-enum class Feedback { kEstimate, kTruth };
 
 struct ExperimentSettings {
   SimulationSettings sim;         ///< duration, plant step, control period, limits (current_I zero)
@@ -123,7 +111,10 @@ struct CommandSensitivity {
 /// estimator's health, and the water current.
 std::vector<std::string> experiment_log_columns();
 
-/// One trial. `log` and `sensitivity` may be null. Deterministic for a given seed.
+/// One trial: the plant (`settings.plant`, in the trial's current) and a control cycle with
+/// the simulated sensors and the estimator, in the simulation loop (loop/run_loop.h). The
+/// sensors sample the plant at every integration step. `log` and `sensitivity` may be null.
+/// Deterministic for a given seed.
 TrialMetrics run_trial(const ExperimentSettings& settings, Controller& controller, const Reference& reference,
                        std::uint64_t seed, CsvLog* log, CommandSensitivity* sensitivity = nullptr);
 

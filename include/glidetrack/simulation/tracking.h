@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A closed-loop tracking run: plant, controller and reference in the simulation loop of
-// simulation.h, with the tracking errors logged and summarised as RMS values (Table 2).
+// A closed-loop tracking run: the plant and a control cycle fed the true state, in the
+// simulation loop of loop/run_loop.h, with the tracking errors logged and summarised as RMS
+// values (Table 2).
 #pragma once
 
 #include <string>
@@ -10,7 +11,8 @@
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/simulation/actuator_use.h"
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/log_layout.h"
+#include "glidetrack/loop/run_loop.h"
 
 namespace glidetrack {
 
@@ -49,12 +51,9 @@ struct TrackingResult {
   ActuatorUse actuators;  ///< achieved inputs, one sample per control step
 };
 
-/// Columns of a tracking log: the base columns, then x_d,y_d,z_d,theta_d,e_rho,e_z,e_theta,xi,e_psi,
-/// euler_limit. euler_limit is 1 where the controller's |theta| had reached kEulerThetaLimit
-/// (model/attitude.h), so that it computed on a singular Euler-angle model, else 0.
-std::vector<std::string> tracking_log_columns();
-
-/// Runs one closed-loop simulation. `log` may be null. The controller is reset first.
+/// Runs one closed-loop simulation; its log has tracking_log_columns() (loop/log_layout.h), with
+/// euler_limit 1 where the controller's |theta| had reached kEulerThetaLimit (model/attitude.h),
+/// so that it computed on a singular Euler-angle model, else 0. `log` may be null. The controller is reset first.
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
                             const TrackingRunSettings& settings, CsvLog* log);
 

@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "glidetrack/simulation/simulation.h"
+#include "glidetrack/loop/simulation_settings.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace glidetrack {
 
-int first_non_finite(const Vector12& x) {
-  for (int i = 0; i < 12; ++i)
-    if (!std::isfinite(x[i])) return i;
-  return -1;
-}
+const char* integrator_name(IntegratorKind kind) { return kind == IntegratorKind::kRk4 ? "rk4" : "dopri5"; }
 
 int substeps_per_control(const SimulationSettings& s) {
   const double ratio = s.control_period / s.dt;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The computing half of one robot control cycle, without I/O:
-//   measurements (SensorFrame) -> estimator update -> reference -> controller -> failsafe
-//   checks -> actuator command in the robot's units.
+// One robot control cycle without I/O: the loop's control cycle (loop/control_cycle.h) fed by
+// the link's replies, behind the failsafe.
+//   replies (SensorFrame) -> actuator positions and measurements -> failsafe checks of the link
+//   and the sensors -> estimator -> failsafe check of the estimate -> reference -> controller
+//   -> failsafe check of the command -> actuator command in the robot's units.
 // The runtime (robot_runtime.h) wraps it with the link, the clock and the log; benchmarks and
 // tests call it directly. step() allocates nothing unless it latches the failsafe (once).
 #pragma once
@@ -9,6 +11,7 @@
 #include "glidetrack/control/controller.h"
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/estimation/estimator.h"
+#include "glidetrack/loop/control_cycle.h"
 #include "glidetrack/references/reference.h"
 #include "glidetrack/robot/actuator_wiring.h"
 #include "glidetrack/robot/failsafe.h"
@@ -19,7 +22,7 @@ namespace glidetrack {
 /// sample needs both attitude and rates; a tags reply is a camera frame (n = 0: none seen).
 void to_measurements(const SensorFrame& frame, double t, MeasurementBundle& out);
 
-struct CycleResult {
+struct RobotCycleResult {
   Input command;             ///< what is sent: the controller's output, or safe_input() in failsafe
   Input controller_output;   ///< the controller's output as returned (may be non-finite)
   bool controller_ran = false;
@@ -30,18 +33,18 @@ struct CycleResult {
   FailsafeReason triggered = FailsafeReason::kNone;  ///< latched in this cycle
 };
 
-class ControlCycle {
+class RobotCycle {
  public:
   /// Keeps references to everything; all must outlive the cycle.
-  ControlCycle(Estimator& estimator, Controller& controller, const Reference& reference, const ActuatorWiring& wiring,
-               FailsafeMonitor& failsafe, ErrorSettings metric_errors, double period);
+  RobotCycle(Estimator& estimator, Controller& controller, const Reference& reference, const ActuatorWiring& wiring,
+             FailsafeMonitor& failsafe, ErrorSettings metric_errors, double period);
 
   /// Starts a run at mission time 0 with the launch state x0 and actuator positions u0.
   void reset(const State& x0, const Input& u0);
 
   /// One cycle at mission time t [s], dt [s] after the previous one (0 on the first), with the
   /// replies `frame` read over a link that is (or is not) connected.
-  const CycleResult& step(double t, double dt, const SensorFrame& frame, bool connected);
+  const RobotCycleResult& step(double t, double dt, const SensorFrame& frame, bool connected);
 
   /// Latches the failsafe from outside the cycle (a stop request, a lost connection).
   void trigger(FailsafeReason r, double t, const std::string& message);
@@ -50,21 +53,18 @@ class ControlCycle {
 
   const Estimate& estimate() const { return estimator_.estimate(); }
   const FailsafeMonitor& failsafe() const { return failsafe_; }
-  double period() const { return period_; }
+  double period() const { return cycle_.period(); }
 
  private:
-
   Estimator& estimator_;
-  Controller& controller_;
-  const Reference& reference_;
+  ControlCycle cycle_;
   const ActuatorWiring& wiring_;
   FailsafeMonitor& failsafe_;
   ErrorSettings metric_errors_;
-  double period_;
   Input achieved_;
   Input last_command_;
   MeasurementBundle bundle_;
-  CycleResult out_;
+  RobotCycleResult out_;
 };
 
 }  // namespace glidetrack

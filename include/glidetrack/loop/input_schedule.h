@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Open-loop input schedule: piecewise-constant inputs (m0 [kg], rp1 [m], delta [rad]) that
 // switch at given times [s]. Row i holds from t_i until the next row's time; the last row
-// holds to the end of the run. Used as the policy of run_simulation (simulation.h).
+// holds to the end of the run. The command source of an open-loop run (run_simulation, loop/run_loop.h).
 #pragma once
 
 #include <cstddef>

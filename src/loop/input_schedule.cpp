@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "glidetrack/simulation/input_schedule.h"
+#include "glidetrack/loop/input_schedule.h"
 
 #include <algorithm>
 #include <cmath>
