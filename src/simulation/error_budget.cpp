@@ -157,7 +157,7 @@ ErrorBudgetResult run_error_budget(const ErrorBudget& budget, int threads) {
     const BudgetRow& r = budget.rows[row];
     BudgetCell& cell = out.cells[row][ti][ci];
     std::unique_ptr<Controller> controller = make_controller(r.controllers[ci], model);
-    const std::uint64_t seed = Rng::stream(e.seed, ti * 1000 + trial).next_u64();  // paired, as in the study
+    const std::uint64_t seed = trial_seed(e.seed, static_cast<long>(ti), static_cast<long>(trial));  // paired, as in the study
     CommandSensitivity* probe = r.sensitivity && trial == 0 ? &cell.sensitivity : nullptr;
     cell.trials[trial] = run_trial(settings[row], *controller, *e.trajectories[ti].second, seed, nullptr, probe);
   });

@@ -176,6 +176,15 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
   return out;
 }
 
+std::uint64_t trial_seed(std::uint64_t study_seed, long trajectory, long trial) {
+  if (!(trial >= 0 && trial < kMaxTrials && trajectory >= 0 && trajectory < kMaxTrialJobs))
+    throw std::invalid_argument("trial_seed: expected a trial in [0, " + std::to_string(kMaxTrials) +
+                                ") and a trajectory in [0, " + std::to_string(kMaxTrialJobs) + ")");
+  const auto id = static_cast<std::uint64_t>(trajectory) * static_cast<std::uint64_t>(kMaxTrials) +
+                  static_cast<std::uint64_t>(trial);
+  return Rng::stream(study_seed, id).next_u64();
+}
+
 ExperimentStudy read_experiment_study(const ConfigNode& root) {
   root.allow_keys({"kind",           "name",     "description",  "vehicle",        "plant",        "controller_presets",
                    "controllers",    "duration", "integration",  "control_period", "control_rate", "actuator_limits",
@@ -268,9 +277,8 @@ std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, co
     std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
     std::unique_ptr<CsvLog> log;
     if (!out_dir.empty()) log = std::make_unique<CsvLog>((trial_dir(ri, trial) / "log.csv").string(), experiment_log_columns());
-    // Trial k of a trajectory draws the same noise, current and tank for every controller: the
-    // comparison is paired, and adding a controller changes no other controller's numbers.
-    const std::uint64_t seed = Rng::stream(study.seed, ti * 1000 + trial).next_u64();
+    // Trial k of a trajectory draws the same noise, current and tank for every controller.
+    const std::uint64_t seed = trial_seed(study.seed, static_cast<long>(ti), static_cast<long>(trial));
     run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());
     if (log) log->close();  // a write error fails the study instead of passing unnoticed
     if (on_trial_done) on_trial_done();

@@ -122,6 +122,15 @@ TrialMetrics run_trial(const ExperimentSettings& settings, Controller& controlle
 inline constexpr long kMaxTrials = 10000;
 inline constexpr long kMaxTrialJobs = 100000;
 
+/// The seed of trial `trial` of trajectory `trajectory` of a study with seed `study_seed`, the
+/// same for every controller (the comparison is paired, and adding a controller changes no other
+/// controller's numbers) and for the study's error budget. It is the first number of the stream
+/// Rng::stream(study_seed, trajectory * kMaxTrials + trial): for trial < kMaxTrials and
+/// trajectory < kMaxTrialJobs, the stream ids of distinct pairs differ, and distinct ids give
+/// distinct streams and distinct first numbers (util/random.h), so no two trials of a study share
+/// noise, tags or current. std::invalid_argument outside those bounds.
+std::uint64_t trial_seed(std::uint64_t study_seed, long trajectory, long trial);
+
 struct ExperimentStudy {
   std::string file, name, description;
   std::string controller_presets;  ///< resolved path of the preset file
@@ -140,8 +149,8 @@ struct ExperimentRun {
   std::vector<TrialMetrics> trials;
 };
 
-/// Runs every (trajectory, controller, trial) on `threads` threads; trial k of a pair uses the
-/// seed Rng::stream(study.seed, pair index * 1000 + k). Logs go to
+/// Runs every (trajectory, controller, trial) on `threads` threads; trial k of trajectory i uses
+/// the seed trial_seed(study.seed, i, k). Logs go to
 /// out_dir/<trajectory>/<controller>/trial_<k>/log.csv when out_dir is not empty. Results do
 /// not depend on the thread count.
 /// `on_trial_done`, if given, is called after each trial, from the thread that ran it.

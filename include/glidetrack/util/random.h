@@ -20,7 +20,11 @@ class Rng {
     has_spare_ = false;
   }
 
-  /// Independent stream for (seed, stream id), e.g. one per trial or per sensor.
+  /// Independent stream for (seed, stream id), e.g. one per trial or per sensor. For one seed,
+  /// distinct ids give distinct streams, by construction: id -> seed ^ (g (id + 1)) is a bijection
+  /// of the 64-bit integers (g is odd), and so is each splitmix64 output as a function of its
+  /// state, so distinct ids seed the generator with distinct states, whose first numbers differ
+  /// too (the first number is a bijection of s_[1], itself a splitmix64 output of the seed).
   static Rng stream(std::uint64_t seed, std::uint64_t stream_id) {
     std::uint64_t z = seed ^ (0x9E3779B97F4A7C15ULL * (stream_id + 1));
     return Rng(splitmix64(z));
