@@ -25,5 +25,7 @@ server:
   speed: 1.0                  # free-running only: server seconds per wall second
   step: 0.01                  # plant integration step [s] (RK4)
   reply_digits: 9             # significant digits of the numbers in replies
+  sampling: on_read           # on_read: the sensors sample once per read time; every_step: after
+                              # every plant step, as the experiment study's (docs/robot.md)
   log_period: 0.1             # plant.csv row interval [s]
   max_clients: 4

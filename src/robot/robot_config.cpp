@@ -153,8 +153,11 @@ SimRobotConfig read_sim_robot_config(const ConfigNode& root) {
   require_launch_in_limits(root.at("initial_state"), c.initial, c.wiring.limits);
 
   const ConfigNode s = root.at("server");
-  s.allow_keys({"clock", "speed", "step", "reply_digits", "log_period", "max_clients"});
+  s.allow_keys({"clock", "speed", "step", "reply_digits", "log_period", "max_clients", "sampling"});
   c.server.stepped = s.get_choice("clock", {"stepped", "free"}) == "stepped";
+  if (s.has("sampling"))
+    c.server.sampling = s.get_choice("sampling", {"on_read", "every_step"}) == "every_step" ? SensorSampling::kEveryStep
+                                                                                            : SensorSampling::kOnRead;
   c.server.speed = s.get_double("speed", kMinServerSpeed, kMaxServerSpeed);
   c.server.dt = s.get_double("step", kMinServerStep, kMaxServerStep);
   c.server.reply_digits = static_cast<int>(s.get_int("reply_digits", 1, 17));

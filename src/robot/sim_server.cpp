@@ -84,6 +84,7 @@ SimRobotServer::SimRobotServer(const GliderModel& model, const ActuatorWiring& w
       garbage_rng_(Rng::stream(settings_.seed, 0x6761726261676500ULL)) {
   validate(wiring_);
   plant_.reset(x0, u0);
+  if (settings_.sampling == SensorSampling::kEveryStep) hold(sensors_.sample(t_, plant_.state()));
   listener_ = TcpListener::loopback(port);
   command_raw_ = to_robot(wiring_, u0);
   std::fill(std::begin(fault_end_), std::end(fault_end_), -1.0);
@@ -166,6 +167,7 @@ void SimRobotServer::maybe_log() {
 void SimRobotServer::plant_step(double h) {
   plant_.step(t_, h);
   t_ += h;
+  if (settings_.sampling == SensorSampling::kEveryStep) hold(sensors_.sample(t_, plant_.state()));
   while (next_scheduled_ < schedule_.size() && schedule_[next_scheduled_].at <= t_ + 1e-9 * settings_.dt) {
     start_fault(schedule_[next_scheduled_++]);
   }
@@ -239,15 +241,24 @@ void SimRobotServer::expire_faults() {
   }
 }
 
-void SimRobotServer::sample_sensors() {
-  if (sampled_ && t_ == t_sampled_) return;
-  const MeasurementBundle& y = sensors_.sample(t_, plant_.state());
+void SimRobotServer::hold(const MeasurementBundle& y) {
   if (y.imu.valid) imu_ = y.imu;
   if (y.depth.valid) depth_ = y.depth;
-  if (y.camera.valid) {
+  if (!y.camera.valid) return;
+  if (settings_.sampling == SensorSampling::kOnRead || !camera_pending_) {
     camera_ = y.camera;
-    camera_pending_ = true;
+  } else {
+    camera_.t = y.camera.t;
+    for (int i = 0; i < y.camera.count && camera_.count < kMaxTagFixes; ++i)
+      camera_.fixes[static_cast<std::size_t>(camera_.count++)] = y.camera.fixes[static_cast<std::size_t>(i)];
   }
+  camera_pending_ = true;
+}
+
+void SimRobotServer::sample_sensors() {
+  if (settings_.sampling == SensorSampling::kEveryStep) return;  // sampled at every plant step
+  if (sampled_ && t_ == t_sampled_) return;
+  hold(sensors_.sample(t_, plant_.state()));
   sampled_ = true;
   t_sampled_ = t_;
 }

@@ -12,9 +12,15 @@
 //   free-running t = speed * (wall-clock time since start); speed 1 is real time.
 // R,clock, tells a client which, so it can put its own clock on the server's.
 //
-// Sensors are sampled lazily: a read at time t calls SensorSuite::sample(t, x(t)) once per
-// distinct t, as an in-process loop does once per control cycle. Depth and IMU replies hold the
-// newest sample; a tags reply reports each camera frame once.
+// Sensor sampling (server.sampling):
+//   on_read      a read at time t calls SensorSuite::sample(t, x(t)) once per distinct t, as an
+//                in-process loop sampling once per control cycle does; a tags reply reports the
+//                newest camera frame not yet reported.
+//   every_step   the sensors sample the plant after every plant step (and at the start), as the
+//                experiment study's sensors do (simulation/experiment.h); a tags reply reports
+//                every fix that arrived since the last tags reply (up to kMaxTagFixes). With it
+//                a stepped run flies the mission of an experiment study's trial.
+// Depth and IMU replies hold the newest sample in both.
 //
 // The server is single-threaded (one poll loop); run() returns when `stop` becomes true or the
 // wall-clock lifetime ends.
@@ -49,8 +55,11 @@ inline constexpr std::size_t kMaxPendingReplies = 256;  ///< held-back replies p
 inline constexpr double kIdleEvictionTime = 1.0;    ///< a full server closes a client silent this long [s, wall]
 inline constexpr double kMaxCatchUpSteps = 1e5;     ///< plant steps per poll when a free clock is behind
 
+enum class SensorSampling { kOnRead, kEveryStep };
+
 struct SimServerSettings {
   bool stepped = true;        ///< clock mode (see above)
+  SensorSampling sampling = SensorSampling::kOnRead;  ///< when the sensors sample the plant (see above)
   double speed = 1.0;         ///< free-running: server seconds per wall second, > 0
   double dt = 0.01;           ///< plant integration step [s], > 0
   int reply_digits = 9;       ///< significant digits of the numbers in replies, 1..17
@@ -133,6 +142,8 @@ class SimRobotServer {
   void handle_line(Client& c, std::string_view line);
   void reply(Client& c, std::string_view bytes);
   void sample_sensors();
+  // Holds a sample: the newest IMU and depth, and the camera's fixes not yet reported.
+  void hold(const MeasurementBundle& y);
   std::size_t format_channel(SensorChannel ch, char* buf, std::size_t cap);
   std::size_t garbage_line(char* buf, std::size_t cap);
   void event(const std::string& text);
