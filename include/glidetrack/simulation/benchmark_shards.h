@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A benchmark split in shards: which cases a shard runs, its partial results (shard.json) and
+// the merge of every shard of a split back into the results of one run, byte for byte
+// (docs/benchmark.md, "Beyond one machine: shards").
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "glidetrack/io/json.h"
+#include "glidetrack/simulation/benchmark_run.h"
+#include "glidetrack/simulation/benchmark_spec.h"
+
+namespace glidetrack {
+
+/// Which cases of a split a shard runs: index k with k % count == number - 1.
+struct Shard {
+  long number = 1;  ///< 1-based
+  long count = 1;
+};
+/// Reads "I/N" with 1 <= I <= N; std::invalid_argument otherwise.
+Shard parse_shard(const std::string& text);
+std::vector<long> shard_cases(long cases, const Shard& shard);
+
+/// The partial results of a shard (shard.json): the benchmark file and its hash, the split and
+/// the seed its cases were drawn from, the shard and every case result, numbers exact.
+Json shard_json(const BenchmarkSpec& spec, const std::string& file_sha256, Split split, const Shard& shard,
+                const std::vector<CaseResult>& results);
+
+/// One shard.json read back.
+struct ShardFile {
+  std::string path;
+  std::string benchmark_file, benchmark_sha256;
+  Split split = Split::kTrain;
+  std::uint64_t seed = 0;  ///< the split's seed the cases were drawn from
+  Shard shard;
+  long cases = 0;
+  std::vector<std::string> controllers;
+  std::vector<CaseResult> results;
+};
+/// Reads a shard.json written by shard_json(); ConfigError naming the file and key otherwise.
+ShardFile read_shard_json(const std::string& path);
+
+/// Combines the shards of one split into the results of every case, in case order. Throws
+/// ConfigError naming a shard file if the shards come from different benchmark files,
+/// splits, seeds, controllers or shard counts, if a shard appears twice or one is missing.
+std::vector<CaseResult> merge_shards(const std::vector<ShardFile>& shards);
+
+}  // namespace glidetrack

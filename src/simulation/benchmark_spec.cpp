@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "glidetrack/simulation/benchmark_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "glidetrack/io/scenario_file.h"
+#include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/simulation/study.h"
+#include "glidetrack/util/constants.h"
+
+namespace glidetrack {
+
+namespace {
+
+const char* const kFamilyNames[kReferenceFamilies] = {"straight",  "yoyo",         "sawtooth", "helix",
+                                                      "waypoints", "figure_eight", "ellipse"};
+
+}  // namespace
+
+const char* to_string(ReferenceFamily family) { return kFamilyNames[static_cast<int>(family)]; }
+
+const char* to_string(Split split) { return split == Split::kTrain ? "train" : "test"; }
+
+Split split_from_string(const std::string& name) {
+  if (name == "train") return Split::kTrain;
+  if (name == "test") return Split::kTest;
+  throw std::invalid_argument("expected a split train or test, got '" + name + "'");
+}
+
+const SplitSettings& split_settings(const BenchmarkSpec& spec, Split split) {
+  return split == Split::kTrain ? spec.train : spec.test;
+}
+
+BenchmarkSpec read_benchmark(const ConfigNode& root) {
+  root.allow_keys({"kind", "name", "description", "vehicle", "controller_presets", "controllers", "baselines",
+                   "simulation", "initial_v_body", "metrics", "splits", "families", "start", "perturbation", "current",
+                   "feasibility", "report"});
+  BenchmarkSpec s;
+  s.file = root.file();
+  root.get_choice("kind", {"benchmark"});
+  s.name = root.get_string("name");
+  s.description = root.get_string_or("description", "");
+  s.vehicle = load_vehicle_file(root.get_file("vehicle"));
+
+  const ConfigNode sim = root.at("simulation");
+  sim.allow_keys({"duration", "integration", "control_period", "control_rate", "actuator_limits"});
+  s.sim = read_simulation_settings(sim);
+  sim.finish();
+  if (root.has("initial_v_body")) s.initial_v_B = root.get_vector3("initial_v_body");
+
+  const ConfigNode metrics = root.at("metrics");
+  metrics.allow_keys({"xi_c"});
+  s.metric_errors.c = metrics.get_double("xi_c", 0.0, kPi / 2 - 1e-9);
+  metrics.finish();
+
+  const std::string presets_path = root.get_file("controller_presets");
+  const ConfigNode presets = ConfigNode::load_file(presets_path);
+  const std::vector<std::string> names = read_controller_names(root.at("controllers"), presets, presets_path);
+  s.controllers = read_controller_presets(presets, names, s.sim.limits);
+  if (root.has("baselines")) {
+    const ConfigNode b = root.at("baselines");
+    for (const ConfigNode& e : b.elements()) {
+      const std::string n = e.as_string();
+      if (std::find(names.begin(), names.end(), n) == names.end())
+        e.fail("expected one of the benchmark's controllers, got '" + n + "'");
+      if (std::find(s.baselines.begin(), s.baselines.end(), n) != s.baselines.end())
+        e.fail("expected each baseline once, got '" + n + "' again");
+      s.baselines.push_back(n);
+    }
+    if (s.baselines.empty()) b.fail("expected at least one controller name, got an empty sequence");
+  }
+
+  const ConfigNode splits = root.at("splits");
+  splits.allow_keys({"train", "test"});
+  for (Split sp : {Split::kTrain, Split::kTest}) {
+    const ConfigNode n = splits.at(to_string(sp));
+    n.allow_keys({"seed", "cases"});
+    SplitSettings& st = sp == Split::kTrain ? s.train : s.test;
+    st.seed = static_cast<std::uint64_t>(n.get_int("seed", 0, std::numeric_limits<long>::max()));
+    st.cases = n.get_int("cases", 1, kMaxBenchmarkCases);
+    n.finish();
+  }
+  if (s.train.seed == s.test.seed)
+    splits.at("test").at("seed").fail("expected a seed other than the train split's (" + std::to_string(s.train.seed) +
+                                      "), so that the splits are disjoint");
+  splits.finish();
+
+  const ConfigNode fam = root.at("families");
+  std::vector<std::string> fam_keys(kFamilyNames, kFamilyNames + kReferenceFamilies);
+  fam.allow_keys(fam_keys);
+  double total_weight = 0.0;
+  for (int i = 0; i < kReferenceFamilies; ++i) {
+    FamilySettings& f = s.families[static_cast<std::size_t>(i)];
+    f.duration = s.sim.duration;
+    f.weight = 0.0;
+    if (!fam.has(kFamilyNames[i])) continue;
+    const ConfigNode n = fam.at(kFamilyNames[i]);
+    n.allow_keys({"weight", "duration"});
+    f.weight = n.get_non_negative("weight");
+    if (n.has("duration")) {
+      f.duration = n.get_positive("duration");
+      SimulationSettings check = s.sim;
+      check.duration = f.duration;
+      try {
+        validate(check);
+        const double periods = f.duration / s.sim.control_period;
+        if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
+          throw std::invalid_argument("the duration must be a whole number of control periods");
+      } catch (const std::invalid_argument& e) {
+        n.at("duration").fail(std::string("expected a valid run length: ") + e.what());
+      }
+    }
+    n.finish();
+    total_weight += f.weight;
+  }
+  if (!(total_weight > 0.0)) fam.fail("expected at least one family with a weight > 0");
+  fam.finish();
+
+  CaseDraws& d = s.draws;
+  const ConfigNode start = root.at("start");
+  start.allow_keys({"offset", "depth_offset", "heading_error"});
+  d.offset = start.get_non_negative("offset");
+  d.depth_offset = start.get_non_negative("depth_offset");
+  d.heading_error = start.get_double("heading_error", 0.0, kPi);
+  start.finish();
+  const ConfigNode pert = root.at("perturbation");
+  pert.allow_keys({"hydrodynamics", "masses", "inertias", "m_w", "r_w3"});
+  d.hydrodynamics = pert.get_double("hydrodynamics", 0.0, 0.9);
+  d.masses = pert.get_double("masses", 0.0, 0.9);
+  d.inertias = pert.get_double("inertias", 0.0, 0.9);
+  d.m_w = pert.get_double("m_w", 0.0, 0.9);
+  d.r_w3 = pert.get_double("r_w3", 0.0, 0.9);
+  pert.finish();
+  const ConfigNode cur = root.at("current");
+  cur.allow_keys({"probability", "speed"});
+  d.current_probability = cur.get_double("probability", 0.0, 1.0);
+  d.current_speed = cur.get_double("speed", 0.0, 1.0);
+  cur.finish();
+  if (d.current_speed > 0.0 && d.current_probability > 0.0 && s.sim.integrator != IntegratorKind::kRk4)
+    cur.at("speed").fail("expected 0 with the dopri5 integrator (a water current needs rk4)");
+
+  const ConfigNode feas = root.at("feasibility");
+  feas.allow_keys({"step", "max_flagged_share", "pitch_tolerance", "theta_margin"});
+  s.feasibility.dt = feas.get_positive("step");
+  s.max_flagged_share = feas.get_double("max_flagged_share", 0.0, 1.0);
+  s.feasibility.pitch_tolerance = feas.get_double_or("pitch_tolerance", s.feasibility.pitch_tolerance);
+  s.feasibility.theta_margin = feas.get_double_or("theta_margin", s.feasibility.theta_margin);
+  feas.finish();
+
+  const ConfigNode rep = root.at("report");
+  rep.allow_keys({"worst_cases"});
+  s.worst_cases = static_cast<int>(rep.get_int("worst_cases", 0, 20));
+  rep.finish();
+  root.finish();
+  return s;
+}
+
+}  // namespace glidetrack
