@@ -2,7 +2,7 @@
 // The library's folders are layers, and includes point down only (docs/notation.md and the
 // README map them):
 //   app -> simulation, identification, robot -> control, estimation, references -> io
-//       -> integration, actuators -> model;   util is used by any layer and uses none.
+//       -> integration, actuators -> model, optimization;   util is used by any layer and uses none.
 // Code that a lower layer needs belongs in that lower layer. The check reads every header and
 // source file of the library and the CLI.
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ namespace {
 
 const std::map<std::string, int>& layer_of() {
   static const std::map<std::string, int> layers = {
-      {"util", -1},       {"model", 0},         {"actuators", 1},  {"integration", 1},
+      {"util", -1},       {"model", 0},         {"optimization", 0}, {"actuators", 1},  {"integration", 1},
       {"io", 2},          {"references", 3},    {"control", 3},    {"estimation", 3},
       {"simulation", 4},  {"identification", 4}, {"robot", 4},     {"app", 5},
   };

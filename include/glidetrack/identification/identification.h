@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Trajectory identification of Sec. 5.2: particle swarm optimisation (pso.h) of the chosen
-// vehicle parameters against logged open-loop manoeuvres (trajectory_cost.h), a bounded
+// Trajectory identification of Sec. 5.2: particle swarm optimisation (optimization/pso.h) of
+// the chosen vehicle parameters against logged open-loop manoeuvres (trajectory_cost.h), a bounded
 // Levenberg-Marquardt polish of the swarm's best point (local_refinement.h), and the
 // identifiability analysis of the result (identifiability.h). One particle starts at the
 // start vehicle (measured values and fitted coefficients); the others are uniform in the
@@ -15,7 +15,7 @@
 #include "glidetrack/identification/identifiability.h"
 #include "glidetrack/identification/identification_config.h"
 #include "glidetrack/identification/local_refinement.h"
-#include "glidetrack/identification/pso.h"
+#include "glidetrack/optimization/pso.h"
 #include "glidetrack/identification/trajectory_cost.h"
 
 namespace glidetrack {

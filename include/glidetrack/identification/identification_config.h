@@ -33,7 +33,7 @@
 
 #include "glidetrack/identification/identifiability.h"
 #include "glidetrack/identification/local_refinement.h"
-#include "glidetrack/identification/pso.h"
+#include "glidetrack/optimization/pso.h"
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/identification/trajectory_cost.h"
 #include "glidetrack/io/scenario_file.h"

@@ -34,7 +34,7 @@ struct RefinementResult {
   int accepted_steps = 0;
 };
 
-/// Polishes `start` over the chosen parameters within their ranges. Threads as in pso.h.
+/// Polishes `start` over the chosen parameters within their ranges. Threads as in optimization/pso.h.
 RefinementResult refine_levenberg_marquardt(const TrajectoryCost& cost, const VehicleParams& start,
                                             const std::vector<ParameterChoice>& parameters,
                                             const RefinementSettings& settings, int threads = 0);

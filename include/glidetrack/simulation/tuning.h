@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Gain tuning on the tracking benchmark's train split (docs/benchmark.md, "Tuning a
-// controller"): particle swarm optimisation (identification/pso.h) of chosen parameters of one
+// controller"): particle swarm optimisation (optimization/pso.h) of chosen parameters of one
 // controller preset, each within a box, minimising a weighted sum of the median and the 90th
 // percentile of its RMS e_rho ratio to the benchmark's baselines and of the share of cases it
 // loses, over the feasible cases among the first N of the train split. The test split is never
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "glidetrack/identification/pso.h"
+#include "glidetrack/optimization/pso.h"
 #include "glidetrack/simulation/benchmark.h"
 
 namespace glidetrack {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "glidetrack/identification/pso.h"
+#include "glidetrack/optimization/pso.h"
 
 using namespace glidetrack;
 

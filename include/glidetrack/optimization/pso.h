@@ -12,6 +12,9 @@
 // lower index). Every particle draws its random numbers from its own stream
 // Rng::stream(seed, particle index), so the result depends on the seed only, never on the
 // number of threads.
+//
+// The swarm knows only a cost of a vector: identification (Sec. 5.2) and the benchmark's gain
+// tuning both use it, so it sits below them and depends on util alone.
 #pragma once
 
 #include <Eigen/Core>

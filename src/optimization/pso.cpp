@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "glidetrack/identification/pso.h"
+#include "glidetrack/optimization/pso.h"
 
 #include <algorithm>
 #include <chrono>
