@@ -41,8 +41,9 @@ Class& copyable(Class& cls) {
 }
 
 /// A config argument: an existing file as given, else a bare name of a shipped config of
-/// `kind` (config/<kind>/<name>.yaml in the data folder, see __init__.py). FileNotFoundError
-/// naming the argument and the shipped names otherwise.
+/// `kind` (config/<kind>/<name>.yaml in the data folder, see __init__.py), by the library's
+/// resolve_config (io/shipped_configs.h) as on the command line. FileNotFoundError with the
+/// command line's message otherwise: the argument, the closest shipped name and the shipped ones.
 std::string resolve_config(const std::string& arg, const std::string& kind);
 
 /// A JSON document as Python objects (dict, list, float, int, str, bool, None).

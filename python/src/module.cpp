@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The module, its exceptions and the helpers every area uses.
-#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <system_error>
 
 #include "bindings.h"
 #include "glidetrack/identification/flight_log.h"
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/io/shipped_configs.h"
 #include "glidetrack/version.h"
 
 namespace glidetrack::python {
@@ -33,37 +31,12 @@ void raise_with(PyObject* type, const char* what, const py::dict& attributes) {
 }  // namespace
 
 std::string resolve_config(const std::string& arg, const std::string& kind) {
-  std::error_code ec;
-  if (fs::is_regular_file(arg, ec)) return arg;
-  const bool bare = !arg.empty() && arg.find('/') == std::string::npos;
-  std::string message;
-  if (bare) {
-    std::string name = arg;
-    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
-    const std::string& root = data_dir_slot();
-    if (!root.empty()) {
-      const fs::path p = fs::path(root) / "config" / kind / (name + ".yaml");
-      if (fs::is_regular_file(p, ec)) return p.string();
-    }
-    message = "'" + arg + "' is neither a file nor the name of a shipped " + kind + " config";
-    if (!root.empty()) {
-      std::vector<std::string> shipped;
-      for (fs::directory_iterator it(fs::path(root) / "config" / kind, ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().extension() == ".yaml") shipped.push_back(it->path().stem().string());
-      std::sort(shipped.begin(), shipped.end());
-      if (!shipped.empty()) {
-        message += " (shipped:";
-        for (const std::string& s : shipped) message += " " + s;
-        message += ")";
-      }
-    } else {
-      message += " (no data folder found: set GLIDETRACK_DATA_DIR to share/glidetrack of an install)";
-    }
-  } else {
-    message = fs::exists(arg, ec) ? "'" + arg + "' is not a regular file" : "no such file: '" + arg + "'";
+  try {
+    return glidetrack::resolve_config(arg, kind, [] { return fs::path(data_dir_slot()); });
+  } catch (const ConfigNotFound& e) {
+    PyErr_SetString(PyExc_FileNotFoundError, e.what());
+    throw py::error_already_set();
   }
-  PyErr_SetString(PyExc_FileNotFoundError, message.c_str());
-  throw py::error_already_set();
 }
 
 py::object to_python(const Json& j) {

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <string>
-#include <vector>
 
 namespace glidetrack::app {
 
@@ -22,19 +21,10 @@ std::filesystem::path data_dir();
 /// data_dir()/scripts: the figure scripts.
 std::filesystem::path scripts_dir();
 
-/// Names of the shipped configs of one kind (the files data_dir()/config/<kind>/*.yaml
-/// without .yaml), sorted; empty if there are none.
-std::vector<std::string> shipped_configs(const std::string& kind);
-
-/// A config argument of a command: a path to an existing file is returned as given;
-/// otherwise a bare name (no '/'; ".yaml" optional) of a shipped config of `kind` (e.g.
-/// "studies", "scenarios", "vehicles", "robot", "identification") is resolved to
-/// data_dir()/config/<kind>/<name>.yaml. Anything else throws CLI::ValidationError (exit 2)
-/// naming the argument, the closest shipped name and the shipped ones.
+/// A config argument of a command, resolved by the library's resolve_config
+/// (io/shipped_configs.h) in data_dir(): a path to an existing file as given, or a bare name
+/// of a shipped config of `kind`. Anything else throws CLI::ValidationError (exit 2) naming the
+/// argument, the closest shipped name and the shipped ones.
 std::string resolve_config(const std::string& arg, const std::string& kind, const std::string& what);
-
-/// Of `candidates`, the one closest to `word` by edit distance if it is a plausible
-/// misspelling (distance at most a third of the longer length, at least 2); else empty.
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace glidetrack::app

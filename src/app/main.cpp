@@ -24,6 +24,7 @@
 #include "data_dir.h"
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/io/spelling.h"
 #include "glidetrack/util/interrupt.h"
 #include "glidetrack/version.h"
 

@@ -25,11 +25,12 @@ def test_configs_resolve_by_name_or_path(tmp_path):
     p = gt.resolve_config("paper_simulation", "studies")
     assert p == gt.data_dir() + "/config/studies/paper_simulation.yaml"
     assert gt.resolve_config(p, "anything") == p
-    with pytest.raises(FileNotFoundError, match="shipped: .*paper_simulation"):
+    # The command line's messages, word for word (the library resolves for both).
+    with pytest.raises(FileNotFoundError, match="did you mean 'paper_simulation'\\? \\(shipped: .*paper_simulation"):
         gt.resolve_config("paper_simulatio", "studies")
-    with pytest.raises(FileNotFoundError, match="no such file"):
+    with pytest.raises(FileNotFoundError, match="^no such file: '"):
         gt.resolve_config(str(tmp_path / "none.yaml"), "studies")
-    with pytest.raises(FileNotFoundError, match="not a regular file"):
+    with pytest.raises(FileNotFoundError, match="^expected a file, got '.*', which is a directory$"):
         gt.resolve_config(str(tmp_path), "studies")
 
 
