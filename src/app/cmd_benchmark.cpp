@@ -24,6 +24,7 @@
 #include "progress.h"
 #include "run_record.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/simulation/benchmark.h"
 #include "glidetrack/util/interrupt.h"
@@ -98,7 +99,7 @@ std::string write_report(const BenchmarkSpec& spec, Split split, const std::vect
 // run.json of a benchmark or a merge: the split, its seed, the controllers and threads.
 RunRecord benchmark_record(const std::string& command, const std::string& file, const BenchmarkSpec& spec, Split split,
                            const std::filesystem::path& out, int threads) {
-  RunRecord record(command, file, spec.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5", out);
+  RunRecord record(command, file, integrator_name(spec.sim.integrator), out);
   record.extra()["split"] = to_string(split);
   record.extra()["seed"] = split_settings(spec, split).seed;
   record.extra()["controllers"] = spec.controllers.size();

@@ -27,6 +27,7 @@
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/log_columns.h"
+#include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/util/interrupt.h"
 
@@ -79,7 +80,7 @@ int run_identify(IdentifyOptions opt) {
   info.arguments = command_line();
   info.scenario = opt.file;
   info.scenario_sha256 = sha256_file_hex(opt.file);
-  info.integrator = "rk4";
+  info.integrator = integrator_name(IntegratorKind::kRk4);  // every log is replayed with RK4 (trajectory_cost.h)
   info.extra["start_vehicle"] = config.vehicle_file;
   auto finish = [&](int code) {
     info.input_files = recorded_input_files();  // the files read since info was made too

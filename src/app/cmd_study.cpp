@@ -23,6 +23,7 @@
 #include "progress.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/run_info.h"
+#include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/simulation/study_file.h"
 #include "glidetrack/util/interrupt.h"
@@ -146,7 +147,7 @@ int run_study_command(StudyOptions opt) {
     plot_status = run_plot_script(script, opt.out, opt.quiet);
   }
 
-  info.integrator = study.sim().integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5";
+  info.integrator = integrator_name(study.sim().integrator);
   info.stop_reason = report.all_completed ? "completed" : "non_finite";
   info.control_steps = control_steps;
   info.t_end = t_end;

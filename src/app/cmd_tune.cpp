@@ -16,6 +16,7 @@
 #include "progress.h"
 #include "run_record.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/io/scenario_file.h"
 #include "glidetrack/simulation/tuning.h"
 #include "glidetrack/util/interrupt.h"
 
@@ -36,7 +37,7 @@ int run_tune_command(TuneOptions opt) {
   const TuningSpec spec = read_tuning(root);
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const int threads = thread_count(opt.threads);
-  RunRecord record("tune", opt.file, spec.benchmark.sim.integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5", out);
+  RunRecord record("tune", opt.file, integrator_name(spec.benchmark.sim.integrator), out);
   record.extra()["preset"] = spec.preset.name;
   record.extra()["cases"] = spec.cases;
   record.extra()["threads"] = threads;

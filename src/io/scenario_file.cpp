@@ -70,8 +70,9 @@ SimulationSettings read_simulation_settings(const ConfigNode& node) {
   const ConfigNode integ = node.at("integration");
   if (!integ.is_map()) integ.fail("expected a map {method, step}, got " + integ.describe());
   integ.allow_keys({"method", "step", "tolerances"});
-  const std::string method = integ.get_choice("method", {"rk4", "dopri5"});
-  s.integrator = method == "rk4" ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
+  const std::string method =
+      integ.get_choice("method", {integrator_name(IntegratorKind::kRk4), integrator_name(IntegratorKind::kDopri5)});
+  s.integrator = method == integrator_name(IntegratorKind::kRk4) ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
   s.dt = integ.get_positive("step");
   if (integ.has("tolerances")) {
     const ConfigNode tol = integ.at("tolerances");

@@ -74,7 +74,8 @@ Scenario read_scenario(const ConfigNode& root);
 /// Loads and reads a scenario file (and the vehicle file it names).
 Scenario load_scenario_file(const std::string& path);
 
-/// "rk4" or "dopri5".
+/// "rk4" or "dopri5": the integration.method of a scenario, benchmark or study file, and the
+/// name every command's run.json gives the integrator.
 const char* integrator_name(IntegratorKind kind);
 
 }  // namespace glidetrack
