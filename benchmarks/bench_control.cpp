@@ -20,7 +20,7 @@ State gliding_state() {
 
 BacksteppingConfig proposed_config(BacksteppingLaw law, YawChannel yaw) {
   BacksteppingConfig c;
-  c.errors.c = M_PI / 9.0;
+  c.errors.c = kPi / 9.0;
   c.law = law;
   c.yaw = yaw;
   return c;
@@ -143,6 +143,7 @@ BENCHMARK(BM_PaperSimulationStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond
 }  // namespace
 
 #include "glidetrack/simulation/experiment.h"
+#include "glidetrack/util/constants.h"
 
 namespace {
 

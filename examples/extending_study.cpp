@@ -19,6 +19,7 @@
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/references/reference_reader.h"
 #include "glidetrack/simulation/study.h"
+#include "glidetrack/util/constants.h"
 
 namespace {
 
@@ -29,7 +30,7 @@ using namespace glidetrack;
 class HelixReference final : public Reference {
  public:
   HelixReference(Eigen::Vector2d centre, double radius, double period, double z0, double rate, double theta)
-      : c_(centre), r_(radius), w_(2.0 * M_PI / period), z0_(z0), rate_(rate), theta_(theta) {}
+      : c_(centre), r_(radius), w_(2.0 * kPi / period), z0_(z0), rate_(rate), theta_(theta) {}
 
   ReferenceSample sample(double t) const override {
     const double s = std::sin(w_ * t), c = std::cos(w_ * t);

@@ -8,11 +8,12 @@
 #include "glidetrack/control/backstepping.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/simulation/tracking.h"
+#include "glidetrack/util/constants.h"
 
 int main() {
   glidetrack::GliderModel model(glidetrack::miniglider_params());
   glidetrack::BacksteppingConfig cfg;  // full law, turn-rate yaw, Sec. 4.1 gains
-  cfg.errors.c = M_PI / 9;             // the proposed design; 0 gives the baseline
+  cfg.errors.c = glidetrack::kPi / 9;  // the proposed design; 0 gives the baseline
   glidetrack::BacksteppingController controller(model, cfg);
   glidetrack::TrackingRunSettings run;  // 600 s, RK4 and control at 100 Hz
   run.x0[glidetrack::kV1] = 0.05;

@@ -15,6 +15,7 @@
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/simulation/tracking.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -28,7 +29,7 @@ struct TailStats {
 
 TailStats fly(const GliderModel& model, YawChannel yaw, BacksteppingLaw law) {
   BacksteppingConfig c;
-  c.errors.c = M_PI / 9.0;
+  c.errors.c = kPi / 9.0;
   c.yaw = yaw;
   c.law = law;
   BacksteppingController ctl(model, c);

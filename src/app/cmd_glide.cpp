@@ -13,11 +13,11 @@
 #include "data_dir.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack::app {
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
 // Largest residual of derivative() accepted as an equilibrium [m/s^2, rad/s^2]; solutions sit
 // at round-off (about 1e-15) for inputs of the vehicle's scale.
 constexpr double kMaxGlideResidual = 1e-6;
@@ -38,7 +38,7 @@ std::string shortest(double v) {
 
 void print_line(const char* name, double v, const char* unit) { std::printf("  %-12s %.9g %s\n", name, v, unit); }
 void print_angle(const char* name, double v) {
-  std::printf("  %-12s %.9g rad (%.6g deg)\n", name, v, v * kRadToDeg);
+  std::printf("  %-12s %.9g rad (%.6g deg)\n", name, v, v * kDegPerRad);
 }
 
 void require_finite(double v, const char* option) {
@@ -101,7 +101,7 @@ std::function<int()> setup(CLI::App& app) {
                      ->default_str("");
   CLI::Option* inv = cmd->add_flag("--inverse", opt->inverse, "solve for m0, rp1 from --glide-angle and --speed");
   CLI::Option* ga = cmd->add_option("--glide-angle", opt->glide_angle, "glide angle theta - alpha [rad]; < 0 descends")
-                        ->check(finite_below(M_PI / 2, "a glide angle in (-pi/2, pi/2) rad"))
+                        ->check(finite_below(kPi / 2, "a glide angle in (-pi/2, pi/2) rad"))
                         ->default_str("");
   CLI::Option* sp = cmd->add_option("--speed", opt->speed, "speed V [m/s]")
                         ->check(number_in(0.0, 100.0, "a speed in (0, 100] m/s"))

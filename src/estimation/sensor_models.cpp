@@ -7,13 +7,13 @@
 #include <stdexcept>
 
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kHalfPi = kPi / 2;
 
 std::string num(double v) {
   char buf[64];

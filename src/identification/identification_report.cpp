@@ -11,12 +11,12 @@
 #include "glidetrack/model/vehicle_parameters.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kRadToDeg = 57.29577951308232;
 
 std::string fmt(const char* f, double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -143,8 +143,8 @@ std::string identification_report(const std::string& config_file, const Identifi
     if (truth) o << fmt("%.4g", truth_cost[i]) << " | ";
     o << rms(l.errors_start, l.errors_start.position, "%.4f", 1.0) << " | "
       << rms(l.errors_identified, l.errors_identified.position, "%.4f", 1.0) << " | "
-      << rms(l.errors_start, l.errors_start.orientation, "%.3f", kRadToDeg) << " | "
-      << rms(l.errors_identified, l.errors_identified.orientation, "%.3f", kRadToDeg) << " | "
+      << rms(l.errors_start, l.errors_start.orientation, "%.3f", kDegPerRad) << " | "
+      << rms(l.errors_identified, l.errors_identified.orientation, "%.3f", kDegPerRad) << " | "
       << rms(l.errors_start, l.errors_start.angular_velocity, "%.4f", 1.0) << " | "
       << rms(l.errors_identified, l.errors_identified.angular_velocity, "%.4f", 1.0) << " |\n";
   }

@@ -9,12 +9,13 @@
 
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 constexpr const char* kSettingsKeys[] = {"duration", "integration", "control_period", "control_rate",
                                          "actuator_limits"};
 

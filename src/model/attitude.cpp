@@ -3,10 +3,12 @@
 
 #include <algorithm>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 namespace {
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
 
 // a + 2 pi k nearest to `near`.
 double nearest_turn(double a, double near) { return a + kTwoPi * std::round((near - a) / kTwoPi); }

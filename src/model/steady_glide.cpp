@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buf[256];

@@ -11,12 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
 constexpr int kIssues = 7;
 
 template <typename... Args>
@@ -200,8 +200,8 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
           v_hi = std::max(v_hi, sq.V);
         }
         // + 0.0 turns a -0 into 0 for printing.
-        iv.detail = format("glide angle %.1f to %.1f deg at V %.3f to %.3f m/s", g_lo * kDeg + 0.0,
-                           g_hi * kDeg + 0.0, v_lo, v_hi);
+        iv.detail = format("glide angle %.1f to %.1f deg at V %.3f to %.3f m/s", g_lo * kDegPerRad + 0.0,
+                           g_hi * kDegPerRad + 0.0, v_lo, v_hi);
         iv.reason = reasons[static_cast<std::size_t>(k)];
       }
       switch (issue) {
@@ -213,9 +213,9 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
           break;
         case FeasibilityIssue::kM0Rate: iv.detail = format("limit %.2f g/s", limits.m0.rate * 1e3); break;
         case FeasibilityIssue::kRp1Rate: iv.detail = format("limit %.1f mm/s", limits.rp1.rate * 1e3); break;
-        case FeasibilityIssue::kPitchNearVertical: iv.detail = format("threshold %.1f deg", theta_warn * kDeg); break;
+        case FeasibilityIssue::kPitchNearVertical: iv.detail = format("threshold %.1f deg", theta_warn * kDegPerRad); break;
         case FeasibilityIssue::kPitchMismatch:
-          iv.detail = format("tolerance %.1f deg", st.pitch_tolerance * kDeg);
+          iv.detail = format("tolerance %.1f deg", st.pitch_tolerance * kDegPerRad);
           break;
         case FeasibilityIssue::kNoSteadyGlide: break;
       }
@@ -233,7 +233,7 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
                   limits.m0.min * 1e3, limits.m0.max * 1e3);
     out << format("  needed rp1 in [%.2f, %.2f] mm (limits [%.1f, %.1f] mm)\n", report.rp1_min * 1e3,
                   report.rp1_max * 1e3, limits.rp1.min * 1e3, limits.rp1.max * 1e3);
-    out << format("  max |theta_d - theta_steady| = %.2f deg\n", report.max_pitch_mismatch * kDeg);
+    out << format("  max |theta_d - theta_steady| = %.2f deg\n", report.max_pitch_mismatch * kDegPerRad);
   } else {
     out << "  no sample has a steady glide\n";
   }
@@ -255,7 +255,7 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
           case FeasibilityIssue::kM0Rate: out << format(", worst %.3f g/s", iv.worst * 1e3); break;
           case FeasibilityIssue::kRp1Rate: out << format(", worst %.2f mm/s", iv.worst * 1e3); break;
           case FeasibilityIssue::kPitchNearVertical:
-          case FeasibilityIssue::kPitchMismatch: out << format(", worst %.2f deg", iv.worst * kDeg); break;
+          case FeasibilityIssue::kPitchMismatch: out << format(", worst %.2f deg", iv.worst * kDegPerRad); break;
           case FeasibilityIssue::kNoSteadyGlide: break;
         }
         if (!iv.detail.empty()) out << " (" << iv.detail << ")";

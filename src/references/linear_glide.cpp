@@ -5,11 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-namespace glidetrack {
+#include "glidetrack/util/constants.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace glidetrack {
 
 LinearGlide::LinearGlide(const LinearGlideParams& params, std::string name)
     : params_(params), name_(std::move(name)) {

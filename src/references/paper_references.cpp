@@ -4,10 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 SinusoidAxis constant(double value) { return {value, 0.0, 0.0, 0.0, 0.0, 0.0}; }
 SinusoidAxis linear(double offset, double rate) { return {offset, rate, 0.0, 0.0, 0.0, 0.0}; }

@@ -14,12 +14,13 @@
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/references/sinusoidal.h"
 #include "glidetrack/references/waypoints.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 
 std::string seconds(double t) {
   char buf[48];

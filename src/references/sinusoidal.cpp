@@ -6,11 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
-namespace glidetrack {
+#include "glidetrack/util/constants.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace glidetrack {
 
 Eigen::Vector3d SinusoidAxis::evaluate(double t) const {
   const double a = omega * t + phase;

@@ -8,11 +8,13 @@
 #include <string>
 #include <utility>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 
 // Second derivatives M_i of the interpolating cubic spline at the knots, for all four
 // components at once: the tridiagonal system of the C2 conditions, solved by the Thomas

@@ -25,6 +25,7 @@
 #include "glidetrack/control/pid.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/simulation/tracking.h"
+#include "glidetrack/util/constants.h"
 
 #include "support/counting_allocator.h"
 
@@ -173,7 +174,7 @@ TEST(NoAllocation, ControllerUpdates) {
   // Given each controller built before the loop
   const GliderModel model(miniglider_params());
   BacksteppingConfig full;
-  full.errors.c = M_PI / 9.0;
+  full.errors.c = kPi / 9.0;
   BacksteppingConfig simplified = full;
   simplified.law = BacksteppingLaw::kSimplified;
   simplified.yaw = YawChannel::kFaithful;
@@ -207,7 +208,7 @@ TEST(NoAllocation, ControllerUpdates) {
 TEST(NoAllocation, ClosedLoopTrackingRun) {
   const GliderModel model(miniglider_params());
   BacksteppingConfig cfg;
-  cfg.errors.c = M_PI / 9.0;
+  cfg.errors.c = kPi / 9.0;
   BacksteppingController c(model, cfg);
   const LinearGlide ref = linear_glide_reference();
   TrackingRunSettings s;

@@ -13,13 +13,13 @@
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 using namespace glidetrack::testing_cli;
 
 namespace {
 const std::string kSource = GLIDETRACK_SOURCE_DIR;
-constexpr double kPi = 3.14159265358979323846;
 
 double col(const CsvTable& t, std::size_t row, const char* name) {
   return t.rows[row][static_cast<std::size_t>(t.column(name))];

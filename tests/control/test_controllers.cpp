@@ -6,6 +6,7 @@
 #include "glidetrack/control/backstepping.h"
 #include "glidetrack/control/pid.h"
 #include "glidetrack/references/paper_references.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -17,7 +18,7 @@ State gliding_state() {
   return s;
 }
 
-BacksteppingConfig config(BacksteppingLaw law, YawChannel yaw, double c = M_PI / 9.0) {
+BacksteppingConfig config(BacksteppingLaw law, YawChannel yaw, double c = kPi / 9.0) {
   BacksteppingConfig k;
   k.law = law;
   k.yaw = yaw;

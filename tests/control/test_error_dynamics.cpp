@@ -7,6 +7,7 @@
 
 #include "glidetrack/control/error_dynamics.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -16,7 +17,7 @@ namespace {
 ReferenceSample sample_at(double t) {
   ReferenceSample r;
   const Eigen::Vector4d p0(0.5, -0.3, 1.0, -0.4), vel(0.02, 0.015, 0.01, 0.0), amp(0.2, 0.1, 0.3, 0.25);
-  const double w = 2.0 * M_PI / 75.0;
+  const double w = 2.0 * kPi / 75.0;
   r.P = p0 + vel * t + amp * std::sin(w * t);
   r.P_dot = vel + amp * w * std::cos(w * t);
   r.P_ddot = -amp * w * w * std::sin(w * t);
@@ -98,7 +99,7 @@ TEST(ErrorDynamics, ZetaMatchesFiniteDifferencesOfTheErrors) {
 TEST(ErrorDynamics, EveryFijAndFi5MatchesNestedFiniteDifferences) {
   // Given the exact split dzeta/dt = F [m0, rp1, delta, delta^2] + f5
   const GliderModel model(miniglider_params());
-  for (const double c_xi : {0.0, M_PI / 9.0}) {
+  for (const double c_xi : {0.0, kPi / 9.0}) {
     ErrorSettings s;
     s.c = c_xi;
     for (const auto& c : cases()) {

@@ -17,6 +17,7 @@
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/model/vehicle_params.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 namespace {
@@ -30,7 +31,7 @@ int states_per_preset() {
   const long n = s ? std::strtol(s, nullptr, 10) : 0;
   return n > 0 && n <= 10000000 ? static_cast<int>(n) : 100000;
 }
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 
 struct PresetCase {
   std::string file;

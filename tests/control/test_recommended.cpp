@@ -12,12 +12,11 @@
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/references/paper_references.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 BacksteppingConfig proposed() {
   BacksteppingConfig k;

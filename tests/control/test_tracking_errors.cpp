@@ -5,6 +5,7 @@
 
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -29,25 +30,25 @@ TEST(TrackingErrors, YawErrorWrapsIntoMinusPiPi) {
   // Given a target behind-left (eta near +pi) and yaw near -pi
   const TrackingErrors e = errors(0.0, 0.0, -3.1, -1.0, 0.05);
   // Then e_psi is the short way round, in (-pi, pi]
-  const double expected = std::atan2(0.05, -1.0) - (-3.1) - 2.0 * M_PI;
+  const double expected = std::atan2(0.05, -1.0) - (-3.1) - 2.0 * kPi;
   EXPECT_NEAR(e.e_psi, expected, 1e-15);
-  EXPECT_GT(e.e_psi, -M_PI);
-  EXPECT_LE(e.e_psi, M_PI);
+  EXPECT_GT(e.e_psi, -kPi);
+  EXPECT_LE(e.e_psi, kPi);
   // And exactly pi stays +pi
-  EXPECT_DOUBLE_EQ(wrap_angle(M_PI), M_PI);
-  EXPECT_DOUBLE_EQ(wrap_angle(-M_PI), M_PI);
+  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
+  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
 }
 
 TEST(TrackingErrors, RegularisedYawErrorIsZeroOnTargetAndContinuousAcrossPi) {
   // Given the robot exactly on the target, e_psi is defined (Sec. 4.1) and zero
-  for (double psi : {0.0, 1.0, M_PI, -M_PI + 1e-9, 3.0}) {
+  for (double psi : {0.0, 1.0, kPi, -kPi + 1e-9, 3.0}) {
     const TrackingErrors e = errors(1.0, 1.0, psi, 1.0, 1.0);
     EXPECT_TRUE(std::isfinite(e.e_psi));
     EXPECT_NEAR(e.e_psi, 0.0, 1e-12) << psi;
   }
   // When yaw crosses +-pi with a small error ahead, e_psi does not jump
-  const double a = errors(0.0, 0.0, M_PI - 1e-7, -0.02, 0.001).e_psi;
-  const double b = errors(0.0, 0.0, -M_PI + 1e-7, -0.02, 0.001).e_psi;
+  const double a = errors(0.0, 0.0, kPi - 1e-7, -0.02, 0.001).e_psi;
+  const double b = errors(0.0, 0.0, -kPi + 1e-7, -0.02, 0.001).e_psi;
   EXPECT_NEAR(a, b, 1e-5);
 }
 
@@ -65,12 +66,12 @@ TEST(TrackingErrors, RegularisationMatchesGeometryOfTheTwoAuxiliaryPoints) {
   // Without regularisation the same case is the raw eta - psi
   ErrorSettings raw;
   raw.regularise = false;
-  EXPECT_NEAR(errors(0.0, 0.0, 0.0, 0.0, 0.02, raw).e_psi, M_PI / 2, 1e-12);
+  EXPECT_NEAR(errors(0.0, 0.0, 0.0, 0.0, 0.02, raw).e_psi, kPi / 2, 1e-12);
 }
 
 TEST(TrackingErrors, XiFollowsEq8) {
   ErrorSettings s;
-  s.c = M_PI / 9.0;
+  s.c = kPi / 9.0;
   const double theta = -0.6, theta_d = -0.785;
   const TrackingErrors e = tracking_errors(0.0, 0.0, 0.0, theta, 0.3, 2.0, 1.0, 0.0, theta_d, s);
   const double expected = (theta_d - theta) - s.c * std::tanh(theta) * std::tanh(e.e_rho * std::cos(e.e_psi));

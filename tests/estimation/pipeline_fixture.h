@@ -20,6 +20,7 @@
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/simulation/simulation.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack::test {
 
@@ -50,7 +51,7 @@ inline std::string estimator_error_key(const std::string& file, const std::strin
   return "(no error)";
 }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kRadPerDeg;
 
 /// Open-loop yo-yo spiral: the tail held at delta, (m0, rp1) = +-(m0, rp1) switching sign every
 /// half_period, so the robot sinks and rises between about 0.15 m and 1.15 m depth while it

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/util/constants.h"
 #include "pipeline_fixture.h"
 
 using namespace glidetrack;
@@ -250,8 +251,8 @@ TEST(Estimator, YawEstimateStaysWrappedAndTracksAcrossPlusMinusPi) {
     // The plant integrates psi without wrapping; its wrapped value jumps at the crossing.
     if (std::abs(wrap_angle(run[i].truth[kPsi]) - wrap_angle(run[i - 1].truth[kPsi])) > 3.0) crossed = true;
     const double psi = run[i].est.x.psi();
-    ASSERT_GT(psi, -3.14159265358979323846);
-    ASSERT_LE(psi, 3.14159265358979323846);
+    ASSERT_GT(psi, -kPi);
+    ASSERT_LE(psi, kPi);
     if (run[i].t > 100.0 && run[i].t < 150.0) worst = std::max(worst, std::abs(run[i].yaw_error()));
   }
   ASSERT_TRUE(crossed) << "the scenario no longer crosses psi = +-pi";

@@ -6,12 +6,12 @@
 
 #include "glidetrack/estimation/tag_kalman_filter.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 #include "glidetrack/util/random.h"
 
 using namespace glidetrack;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include "glidetrack/estimation/sensor_models.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/util/constants.h"
 #include "pipeline_fixture.h"
 
 using namespace glidetrack;
@@ -87,7 +88,7 @@ TEST(Camera, SeesNothingBehindOutOfRangeOrAtAGrazingAngle) {
   const Tank tank = paper_tank();
   CameraParams cam;
   // Facing away from the tag
-  EXPECT_FALSE(view_tag(cam, camera_pose(cam, pose(0.0, 0.0, 0.6, 3.14159)), tag_by_id(tank, kTagAhead)).in_image);
+  EXPECT_FALSE(view_tag(cam, camera_pose(cam, pose(0.0, 0.0, 0.6, kPi)), tag_by_id(tank, kTagAhead)).in_image);
   // Beyond max_range
   cam.max_range = 1.5;
   const TagView far = view_tag(cam, camera_pose(cam, pose(0.0, 0.0, 0.6, 0.0)), tag_by_id(tank, kTagAhead));
@@ -220,7 +221,7 @@ TEST(Imu, YawIsWrappedIntoMinusPiPi) {
   Rng rng(5);
   ImuSample m;
   imu_sample(p, pose(0, 0, 0, 3.1), 0.0, rng, m);
-  EXPECT_NEAR(m.euler[2], 3.3 - 2.0 * 3.14159265358979323846, 1e-12);
+  EXPECT_NEAR(m.euler[2], 3.3 - 2.0 * kPi, 1e-12);
 }
 
 TEST(Pressure, ReportsDepthWithBiasAndNoise) {

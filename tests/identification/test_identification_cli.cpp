@@ -11,6 +11,7 @@
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 using namespace glidetrack::testing_cli;
@@ -138,10 +139,10 @@ TEST(IdentifyCli, SyntheticStudyRecoversTheWellDeterminedParametersAndPredictsTh
   const auto& hold = logs[3];
   ASSERT_EQ(num(hold, "holdout"), 1.0);
   EXPECT_LT(num(hold, "rms_position_identified"), 2.0 * 0.05);
-  EXPECT_LT(num(hold, "rms_orientation_identified"), 2.0 * M_PI / 180.0);
+  EXPECT_LT(num(hold, "rms_orientation_identified"), 2.0 * kPi / 180.0);
   EXPECT_LT(num(hold, "rms_angular_velocity_identified"), 2.0 * 0.01);
   // where the start vehicle was far off
-  EXPECT_GT(num(hold, "rms_orientation_start"), 2.0 * M_PI / 180.0);
+  EXPECT_GT(num(hold, "rms_orientation_start"), 2.0 * kPi / 180.0);
   // and the swarm's convergence was recorded: best cost never rises, 101 rows
   const auto conv = read_rows(dir.file("convergence.csv"));
   ASSERT_EQ(conv.size(), 101u);

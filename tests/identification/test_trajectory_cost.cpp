@@ -7,6 +7,7 @@
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/identification/trajectory_cost.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -46,7 +47,7 @@ TEST(TrajectoryCost, ReplayOfANoiseFreeLogUnderTheTrueVehicleReproducesIt) {
       // Then the replay follows the log to well under a millimetre and a hundredth of a degree
       EXPECT_FALSE(e.diverged);
       EXPECT_LT(e.position, 1e-3) << name;
-      EXPECT_LT(e.orientation, 1e-2 * M_PI / 180.0) << name;
+      EXPECT_LT(e.orientation, 1e-2 * kPi / 180.0) << name;
       EXPECT_LT(e.angular_velocity, 1e-4) << name;
     }
   }
@@ -68,7 +69,7 @@ TEST(TrajectoryCost, ShiftingAndTurningTheWholeLogLeavesTheCostUnchanged) {
   // Given a noisy spiral log, and the same log moved by (1, -2, 0.5) m and turned 30 deg about the vertical
   const FlightLog log = make_log("spiral_tail_hold", 1.0, 5);
   FlightLog moved = log;
-  const double a = 30.0 * M_PI / 180.0;
+  const double a = 30.0 * kPi / 180.0;
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (Vector12& x : moved.x) {
     x.head<3>() = Rz * x.head<3>() + Eigen::Vector3d(1.0, -2.0, 0.5);

@@ -21,6 +21,7 @@
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/simulation/experiment.h"
 #include "glidetrack/simulation/study.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
@@ -65,7 +66,7 @@ std::vector<double> sample_doubles() {
                            std::numeric_limits<double>::max(),
                            -std::numeric_limits<double>::max(),
                            1.5550510123456789,
-                           M_PI / 9};
+                           kPi / 9};
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> uniform(-10.0, 10.0);
   for (int i = 0; i < 20000; ++i) {

@@ -22,6 +22,7 @@
 #include "glidetrack/model/plant_state.h"
 #include "glidetrack/simulation/simulation.h"
 #include "glidetrack/simulation/study.h"
+#include "glidetrack/util/constants.h"
 #include "glidetrack/util/random.h"
 
 using namespace glidetrack;
@@ -86,7 +87,7 @@ Vector12 random_state(Rng& rng, double max_abs_theta) {
 TEST(Attitude, TheQuaternionOfEulerAnglesIsTheirRotationAndBack) {
   Rng rng(3);
   for (int i = 0; i < 10000; ++i) {
-    const double phi = rng.uniform(-M_PI, M_PI), theta = rng.uniform(-1.55, 1.55), psi = rng.uniform(-M_PI, M_PI);
+    const double phi = rng.uniform(-kPi, kPi), theta = rng.uniform(-1.55, 1.55), psi = rng.uniform(-kPi, kPi);
     const Eigen::Vector4d q = quaternion_from_euler(phi, theta, psi);
     ASSERT_NEAR(q.norm(), 1.0, 1e-15);
     ASSERT_GE(q[0], 0.0);
@@ -104,7 +105,7 @@ TEST(Attitude, TheQuaternionOfEulerAnglesIsTheirRotationAndBack) {
 
 TEST(Attitude, EulerAnglesNearAPreviousValueCountWholeTurns) {
   // Given an attitude yawed 3 turns and a quarter, and a previous value just short of it
-  const double psi = 6.0 * M_PI + 0.5 * M_PI, phi = -2.0 * M_PI + 0.1;
+  const double psi = 6.0 * kPi + 0.5 * kPi, phi = -2.0 * kPi + 0.1;
   const Eigen::Vector4d q = quaternion_from_euler(phi, 0.3, psi);
   const Eigen::Vector3d e = euler_near(q, Eigen::Vector3d(phi - 0.2, 0.0, psi - 0.2));
   // Then phi and psi are those angles, not their principal values
@@ -155,7 +156,7 @@ TEST(PlantDerivative, IsFiniteAndRegularAtTheVertical) {
   // Given the nose pointing straight up (theta = pi/2), turning about every axis
   const GliderModel model(miniglider_params());
   Vector12 x = Vector12::Zero();
-  x[kTheta] = M_PI / 2;
+  x[kTheta] = kPi / 2;
   x[kV1] = 0.3;
   x.tail<3>() << 0.2, 0.5, -0.3;
   Vector13 dq;
@@ -352,7 +353,7 @@ TEST(Plant, OverTheVerticalAgreesWithARotationMatrixIntegration) {
   }
   // Then, within its first second, the nose passes within 2 degrees of straight up and its
   // heading reverses: the glider went over the top
-  EXPECT_GT(max_sin_theta, std::sin(88.0 * M_PI / 180.0));
+  EXPECT_GT(max_sin_theta, std::sin(88.0 * kPi / 180.0));
   EXPECT_LT(min_heading_dot, -0.8);
   double gap_p = 0.0, gap_R = 0.0, euler_gap_p = 0.0, euler_gap_R = 0.0;
   for (std::size_t k = 0; k < plant.size(); ++k) {

@@ -9,12 +9,11 @@
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/simulation/simulation.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Input pairs inside the Sec. 4.1 ranges for which a straight glide exists (descending with
 // the mass forward, ascending with it aft).

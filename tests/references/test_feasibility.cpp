@@ -11,12 +11,11 @@
 #include "glidetrack/references/linear_glide.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/references/waypoints.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const GliderModel& model() {
   static const GliderModel m(miniglider_params());

@@ -6,12 +6,9 @@
 #include <cmath>
 
 #include "glidetrack/references/paper_references.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 TEST(NamedReferences, LinearGlideIsTheSec42Formula) {
   // Given the Sec. 4.2 linear glide

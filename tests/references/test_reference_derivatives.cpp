@@ -13,12 +13,12 @@
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/references/sinusoidal.h"
 #include "glidetrack/references/waypoints.h"
+#include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRelTol = 1e-6;
 
 struct Case {

@@ -12,13 +12,14 @@
 
 #include <cmath>
 
+#include "glidetrack/util/constants.h"
 #include "glidetrack/util/dual.h"
 
 namespace glidetrack {
 
 /// Settings of the error functions.
 struct ErrorSettings {
-  double c = 3.14159265358979323846 / 9.0;  ///< weight of the planar error in xi (Eq. 8), 0 <= c < pi/2
+  double c = kPi / 9.0;  ///< weight of the planar error in xi (Eq. 8), 0 <= c < pi/2
   double eps0 = 0.05;    ///< e_rho below which e_psi is regularised [m] (Sec. 4.1)
   double l = 0.15;       ///< lateral offset of the two auxiliary points [m] (Sec. 4.1)
   bool regularise = true;
@@ -41,7 +42,7 @@ template <typename T>
 TrackingErrorsT<T> tracking_errors(const T& x, const T& y, const T& z, const T& theta, const T& psi,
                                    const T& x_d, const T& y_d, const T& z_d, const T& theta_d,
                                    const ErrorSettings& s) {
-  constexpr double kHalfPi = 1.57079632679489661923;
+  constexpr double kHalfPi = kPi / 2;
   TrackingErrorsT<T> e;
   e.e_x = x_d - x;
   e.e_y = y_d - y;

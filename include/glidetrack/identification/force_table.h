@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "glidetrack/model/vehicle_params.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
@@ -46,7 +47,7 @@ enum class SweepKind {
 
 /// Limits of a synthetic table: angles up to pi/2 (beyond, Eq. (4)'s fit is meaningless and the
 /// loads overflow), speeds up to 100 m/s, at most kMaxForceTableRows rows.
-inline constexpr double kMaxSweepAngle = 1.5707963267948966;
+inline constexpr double kMaxSweepAngle = kPi / 2;
 inline constexpr double kMaxSweepSpeed = 100.0;
 inline constexpr double kMaxForceTableRows = 1e6;
 

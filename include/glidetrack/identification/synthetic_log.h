@@ -11,13 +11,14 @@
 
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/scenario_file.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 /// Standard deviations of white measurement noise, each >= 0.
 struct SensorNoise {
   double position = 0.05;                       ///< x, y, z [m]
-  double orientation = 0.017453292519943295;    ///< phi, theta, psi [rad] (1 deg)
+  double orientation = kRadPerDeg;              ///< phi, theta, psi [rad] (1 deg)
   double angular_rate = 0.01;                   ///< w1, w2, w3 [rad/s]
 };
 

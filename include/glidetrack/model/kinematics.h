@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 /// R_IB: body -> inertial (NED) rotation for ZYX Euler angles (phi, theta, psi).
@@ -51,7 +53,6 @@ Eigen::Matrix<T, 3, 3> rotation_bv(const T& alpha, const T& beta) {
 
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
-  constexpr double kPi = 3.14159265358979323846;
   a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
   if (a <= -kPi) a += 2.0 * kPi;
   return a;

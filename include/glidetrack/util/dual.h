@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "glidetrack/util/constants.h"
+
 namespace glidetrack {
 
 /// a + b*eps with eps^2 = 0.
@@ -84,7 +86,6 @@ template <typename T> Dual<T> shift_value(const Dual<T>& x, double s) { return {
 
 /// Wraps an angle of any number type to (-pi, pi] by shifting its value.
 template <typename T> T wrap_angle_t(const T& a) {
-  constexpr double kPi = 3.14159265358979323846;
   const double v = value_of(a);
   double w = std::remainder(v, 2.0 * kPi);
   if (w <= -kPi) w += 2.0 * kPi;
