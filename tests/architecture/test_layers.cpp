@@ -46,8 +46,8 @@ const std::set<std::string> kSiblingOrder = {
 };
 
 // Sideways includes that tie siblings together today, each a known item of work: the
-// identification replays its logs, and the robot runtime scores its run, through the
-// simulation's loop instead of the pieces that loop is made of.
+// identification replays its logs through the simulation's loop and input schedule, and the
+// robot runtime takes its log columns from the simulation's tracking run.
 const std::set<std::string> kKnownSideways = {
     "identification/trajectory_cost.h -> simulation/input_schedule.h",
     "identification/trajectory_cost.h -> simulation/simulation.h",
