@@ -9,12 +9,13 @@
 
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = kPi / 2;
 constexpr const char* kSettingsKeys[] = {"duration", "integration", "control_period", "control_rate",
                                          "actuator_limits"};
 
@@ -68,8 +69,9 @@ SimulationSettings read_simulation_settings(const ConfigNode& node) {
   const ConfigNode integ = node.at("integration");
   if (!integ.is_map()) integ.fail("expected a map {method, step}, got " + integ.describe());
   integ.allow_keys({"method", "step", "tolerances"});
-  const std::string method = integ.get_choice("method", {"rk4", "dopri5"});
-  s.integrator = method == "rk4" ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
+  const std::string method =
+      integ.get_choice("method", {integrator_name(IntegratorKind::kRk4), integrator_name(IntegratorKind::kDopri5)});
+  s.integrator = method == integrator_name(IntegratorKind::kRk4) ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
   s.dt = integ.get_positive("step");
   if (integ.has("tolerances")) {
     const ConfigNode tol = integ.at("tolerances");

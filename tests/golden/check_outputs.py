@@ -41,6 +41,16 @@ WALL_COLUMNS = {"t_wall", "compute", "elapsed_s"}
 WALL_TIME_TEXT = re.compile(rb" Wall time [0-9.]+ s\.")
 
 
+def data_dir_of(glidetrack):
+    """The folder the CLI finds config/ in (its build tree's or install's share/glidetrack)."""
+    env = os.environ.get("GLIDETRACK_DATA_DIR")
+    if env:
+        return os.path.realpath(env)
+    return os.path.realpath(os.path.join(os.path.dirname(glidetrack), "share", "glidetrack")) \
+        if os.path.isdir(os.path.join(os.path.dirname(glidetrack), "share", "glidetrack")) \
+        else os.path.realpath(os.path.join(os.path.dirname(glidetrack), "..", "share", "glidetrack"))
+
+
 def run(cmd, **kw):
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
     if r.returncode != 0:
@@ -77,8 +87,9 @@ def produce(glidetrack, out):
     robot_run(glidetrack, out / "robot")
 
 
-def digest(path):
-    data = path.read_bytes()
+def digest(path, data_dir):
+    # Reports name the config file they ran by its path, which is the checkout's own.
+    data = path.read_bytes().replace(data_dir.encode(), b"<data>")
     if path.name == "report.md":
         data = WALL_TIME_TEXT.sub(b"", data)
     if (path.name == "log.csv" and path.parent.name == "runtime") or path.name == "convergence.csv":
@@ -92,12 +103,12 @@ def digest(path):
     return hashlib.sha256(data).hexdigest()
 
 
-def manifest_of(out):
+def manifest_of(out, data_dir):
     lines = []
     for p in sorted(out.rglob("*")):
         if not p.is_file() or p.name in ("run.json", "events.log") or p.suffix in FIGURES:
             continue
-        lines.append(f"{digest(p)}  {p.relative_to(out).as_posix()}")
+        lines.append(f"{digest(p, data_dir)}  {p.relative_to(out).as_posix()}")
     return lines
 
 
@@ -113,7 +124,7 @@ def main():
         out = Path(a.outputs or a.keep or tmp)
         if not a.outputs:
             produce(glidetrack, out)
-        got = manifest_of(out)
+        got = manifest_of(out, data_dir_of(glidetrack))
     if a.update:
         MANIFEST.parent.mkdir(parents=True, exist_ok=True)
         MANIFEST.write_text("\n".join(got) + "\n")
