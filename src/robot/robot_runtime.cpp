@@ -205,19 +205,22 @@ RobotRuntime::ConnectResult RobotRuntime::connect_with_clock(double t, const cha
   return ConnectResult::kFatal;
 }
 
-RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::atomic<int>& stop) {
-  RuntimeResult res;
-  const double period = 1.0 / settings_.rate;
-  wall0_ = monotonic_now();
-  attempts_left_ = settings_.reconnect_attempts;
-  log_failed_ = false;
+// The runtime's clock: t = t_ref + speed * (wall - wall_ref), or stepped (t moves by one period
+// per cycle, on the server's step).
+struct RobotRuntime::Clock {
+  bool stepped = false;
+  double speed = 1.0, t_ref = 0.0, wall_ref = 0.0, t_virtual = 0.0;
+  double now() const { return stepped ? t_virtual : t_ref + speed * (monotonic_now() - wall_ref); }
+  double wall_of(double t) const { return wall_ref + (t - t_ref) / speed; }
+};
 
+bool RobotRuntime::start(RuntimeResult& res, Clock& clock) {
   // Connect, retrying within the limits. With the server clock a connection counts once the
   // server has answered R,clock,.
   ServerClock sc;
   clock_error_.clear();
   ConnectResult cr = connect_with_clock(0.0, "start", sc);
-  while (cr == ConnectResult::kRetry && attempts_left_ > 0 && stop.load() == 0) {
+  while (cr == ConnectResult::kRetry && attempts_left_ > 0 && stop_->load() == 0) {
     --attempts_left_;
     link_.disconnect("retry");
     sleep_until_monotonic(monotonic_now() + settings_.reconnect_interval);
@@ -238,30 +241,106 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
       res.message = "cannot connect to the robot server: " + link_.last_error();
     }
     res.link = link_.stats();
-    return res;
+    return false;
   }
   attempts_left_ = settings_.reconnect_attempts;
-
-  // The runtime clock: t_clock = t_ref + speed * (wall - wall_ref), or stepped.
-  bool stepped = false;
-  double speed = 1.0, t_ref = 0.0, wall_ref = monotonic_now();
+  clock.wall_ref = monotonic_now();
   if (settings_.clock == ClockSource::kServer) {
-    stepped = sc.stepped;
-    speed = sc.speed;
+    clock.stepped = sc.stepped;
+    clock.speed = sc.speed;
     // On a stepped clock no wall-clock window may decide what the runtime sees.
-    link_.set_lock_step(stepped);
-    t_ref = sc.t;
-    wall_ref = monotonic_now();
+    link_.set_lock_step(clock.stepped);
+    clock.t_ref = sc.t;
+    clock.wall_ref = monotonic_now();
     char buf[160];
     std::snprintf(buf, sizeof(buf), "server clock: t = %.6f s, %s", sc.t,
-                  stepped ? "stepped" : ("free-running at speed " + std::to_string(speed)).c_str());
+                  clock.stepped ? "stepped" : ("free-running at speed " + std::to_string(clock.speed)).c_str());
     event(0.0, buf);
   }
-  double t_virtual = t_ref;
-  auto now_clock = [&]() { return stepped ? t_virtual : t_ref + speed * (monotonic_now() - wall_ref); };
-  auto wall_of = [&](double tc) { return wall_ref + (tc - t_ref) / speed; };
+  clock.t_virtual = clock.t_ref;
+  return true;
+}
 
-  const double t0 = now_clock();
+bool RobotRuntime::check_clock(double t, double t_prev, long cycles, long max_cycles, double max_jump) {
+  char buf[200];
+  buf[0] = '\0';
+  if (!std::isfinite(t))
+    std::snprintf(buf, sizeof(buf), "implausible clock: mission time %g s", t);
+  else if (!(t > t_prev))
+    std::snprintf(buf, sizeof(buf), "implausible clock: mission time did not advance (%.9g s after %.9g s)", t, t_prev);
+  else if (t - t_prev > max_jump)
+    std::snprintf(buf, sizeof(buf), "implausible clock: mission time jumped %g s in one cycle (at most %g s)",
+                  t - t_prev, max_jump);
+  else if (cycles >= max_cycles)
+    std::snprintf(buf, sizeof(buf), "implausible clock: %ld cycles and the mission has not ended", cycles);
+  if (buf[0] == '\0') return true;
+  cycle_.trigger(FailsafeReason::kClock, t_prev, buf);
+  return false;
+}
+
+bool RobotRuntime::run_ends(double t_cycle, double t, int sig, double hold, double period, RuntimeResult& res) {
+  if (log_failed_) {
+    cycle_.trigger(FailsafeReason::kLogWrite, t_cycle, log_error_);
+    event(t_cycle, "failsafe log_write: " + log_error_);
+    res.message = std::string("failsafe log_write: ") + log_error_;
+    return true;
+  }
+  if (sig != 0) {
+    res.message = cycle_.failsafe().message();
+    return true;
+  }
+  const FailsafeMonitor& f = cycle_.failsafe();
+  if (f.reason() == FailsafeReason::kClock) {
+    res.message = std::string("failsafe clock: ") + f.message();
+    return true;
+  }
+  if (f.active() && t - f.trigger_time() >= hold - 1e-9 * period) {
+    res.message = std::string("failsafe ") + failsafe_reason_name(f.reason()) + ": " + f.message();
+    return true;
+  }
+  if (!f.active() && t >= settings_.duration - 1e-6 * period) {
+    res.completed = true;
+    return true;
+  }
+  return false;
+}
+
+void RobotRuntime::finish(RuntimeResult& res) {
+  // Every run ends with the safe state commanded.
+  if (link_.connected()) {
+    link_.send_command(cycle_.safe_actuators());
+    event(res.t_end, res.completed ? "mission complete; safe state commanded" : "run ended; safe state commanded");
+  } else {
+    event(res.t_end, "run ended without a connection; the safe state could not be commanded");
+  }
+  if (log_ && !log_failed_) {
+    try {
+      log_->flush();
+    } catch (const std::exception& e) {
+      log_failed_ = true;
+      log_error_ = e.what();
+      event(res.t_end, "failsafe log_write: " + log_error_);
+      if (res.completed || res.message.empty()) res.message = std::string("failsafe log_write: ") + log_error_;
+      res.completed = false;
+      cycle_.trigger(FailsafeReason::kLogWrite, res.t_end, log_error_);
+    }
+  }
+  res.failsafe = cycle_.failsafe().reason();
+  res.failsafe_time = cycle_.failsafe().trigger_time();
+  res.link = link_.stats();
+}
+
+RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::atomic<int>& stop) {
+  RuntimeResult res;
+  const double period = 1.0 / settings_.rate;
+  wall0_ = monotonic_now();
+  attempts_left_ = settings_.reconnect_attempts;
+  log_failed_ = false;
+  stop_ = &stop;
+  Clock clock;
+  if (!start(res, clock)) return res;
+
+  const double t0 = clock.now();
   DeadlineGrid grid(t0, period);
   const double hold = cycle_.failsafe().settings().hold;
   // Every cycle consumes at least one deadline of the grid, and the run ends `hold` after the
@@ -269,47 +348,27 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
   const long max_cycles = max_runtime_cycles(settings_, hold);
   // Largest plausible advance of the mission clock between two cycles: a minute of wall-clock
   // time at the clock's speed (a suspended process, not a late cycle).
-  const double max_jump = kMaxClockJumpWall * speed + period;
-  LoopTimingStats timing(period / speed, static_cast<std::size_t>(max_cycles), !stepped);
+  const double max_jump = kMaxClockJumpWall * clock.speed + period;
+  LoopTimingStats timing(period / clock.speed, static_cast<std::size_t>(max_cycles), !clock.stepped);
   cycle_.reset(x0, u0);
   SensorFrame frame;
   frame.reset_status();
   double t_prev = 0.0;
-  bool first = true;
   FailsafeReason announced = FailsafeReason::kNone;
 
-  for (;;) {
+  for (bool first = true;; first = false) {
     const double deadline = grid.deadline();
     const double start_wall = monotonic_now();
-    const double t_clock = stepped ? deadline : now_clock();
+    const double t_clock = clock.stepped ? deadline : clock.now();
     const double t = t_clock - t0;
 
     // A stop request latches the failsafe before this cycle, so this cycle sends the safe state.
-    const int sig = stop.load();
-    if (sig != 0)
-      cycle_.trigger(FailsafeReason::kSignal, t, "stop requested (signal " + std::to_string(sig) + ")");
     // So does an implausible clock: mission time that stands still, runs backward, jumps, or
-    // more cycles than the mission can hold.
-    bool clock_bad = false;
-    if (!first || !std::isfinite(t)) {
-      char buf[200];
-      buf[0] = '\0';
-      if (!std::isfinite(t))
-        std::snprintf(buf, sizeof(buf), "implausible clock: mission time %g s", t);
-      else if (!(t > t_prev))
-        std::snprintf(buf, sizeof(buf), "implausible clock: mission time did not advance (%.9g s after %.9g s)", t,
-                      t_prev);
-      else if (t - t_prev > max_jump)
-        std::snprintf(buf, sizeof(buf), "implausible clock: mission time jumped %g s in one cycle (at most %g s)",
-                      t - t_prev, max_jump);
-      else if (res.cycles >= max_cycles)
-        std::snprintf(buf, sizeof(buf), "implausible clock: %ld cycles and the mission has not ended", res.cycles);
-      if (buf[0] != '\0') {
-        clock_bad = true;
-        cycle_.trigger(FailsafeReason::kClock, t_prev, buf);
-      }
-    }
-    const double t_cycle = clock_bad ? t_prev : t;  // an implausible reading is not used as mission time
+    // more cycles than the mission can hold; an implausible reading is not used as mission time.
+    const int sig = stop.load();
+    if (sig != 0) cycle_.trigger(FailsafeReason::kSignal, t, "stop requested (signal " + std::to_string(sig) + ")");
+    const bool clock_ok = (first && std::isfinite(t)) || check_clock(t, t_prev, res.cycles, max_cycles, max_jump);
+    const double t_cycle = clock_ok ? t : t_prev;
 
     bool connected = link_.connected();
     if (connected) {
@@ -333,40 +392,15 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     }
 
     const double end_wall = monotonic_now();
-    const bool overrun = !stepped && end_wall > wall_of(deadline + period);
-    const long skipped = grid.advance(now_clock());
-    const double deadline_wall = stepped ? start_wall : wall_of(deadline);
+    const bool overrun = !clock.stepped && end_wall > clock.wall_of(deadline + period);
+    const long skipped = grid.advance(clock.now());
+    const double deadline_wall = clock.stepped ? start_wall : clock.wall_of(deadline);
     timing.record(deadline_wall, start_wall, end_wall, skipped);
     write_row(t_cycle, t_clock, frame, r, sent, start_wall - deadline_wall, end_wall - start_wall, overrun, skipped);
     ++res.cycles;
     res.t_end = t_cycle;
     t_prev = t_cycle;
-    first = false;
-
-    // End of the run.
-    if (log_failed_) {
-      cycle_.trigger(FailsafeReason::kLogWrite, t_cycle, log_error_);
-      event(t_cycle, "failsafe log_write: " + log_error_);
-      res.message = std::string("failsafe log_write: ") + log_error_;
-      break;
-    }
-    if (sig != 0) {
-      res.message = cycle_.failsafe().message();
-      break;
-    }
-    if (cycle_.failsafe().reason() == FailsafeReason::kClock) {
-      res.message = std::string("failsafe clock: ") + cycle_.failsafe().message();
-      break;
-    }
-    if (cycle_.failsafe().active() && t - cycle_.failsafe().trigger_time() >= hold - 1e-9 * period) {
-      res.message = std::string("failsafe ") + failsafe_reason_name(cycle_.failsafe().reason()) + ": " +
-                    cycle_.failsafe().message();
-      break;
-    }
-    if (!cycle_.failsafe().active() && t >= settings_.duration - 1e-6 * period) {
-      res.completed = true;
-      break;
-    }
+    if (run_ends(t_cycle, t, sig, hold, period, res)) break;
 
     // Reconnect within the limits.
     if (!link_.connected() && attempts_left_ > 0 && t - last_attempt_ >= settings_.reconnect_interval) {
@@ -375,41 +409,19 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     }
 
     // Wait for the next deadline.
-    if (stepped) {
+    if (clock.stepped) {
       if (link_.connected()) {
         link_.send_step(period);
       } else {
         sleep_until_monotonic(start_wall + period);  // no server clock to follow: real time
       }
-      t_virtual = grid.deadline();
+      clock.t_virtual = grid.deadline();
     } else {
-      sleep_until_monotonic(wall_of(grid.deadline()));
+      sleep_until_monotonic(clock.wall_of(grid.deadline()));
     }
   }
-
-  // Every run ends with the safe state commanded.
-  if (link_.connected()) {
-    link_.send_command(cycle_.safe_actuators());
-    event(res.t_end, res.completed ? "mission complete; safe state commanded" : "run ended; safe state commanded");
-  } else {
-    event(res.t_end, "run ended without a connection; the safe state could not be commanded");
-  }
-  if (log_ && !log_failed_) {
-    try {
-      log_->flush();
-    } catch (const std::exception& e) {
-      log_failed_ = true;
-      log_error_ = e.what();
-      event(res.t_end, "failsafe log_write: " + log_error_);
-      if (res.completed || res.message.empty()) res.message = std::string("failsafe log_write: ") + log_error_;
-      res.completed = false;
-      cycle_.trigger(FailsafeReason::kLogWrite, res.t_end, log_error_);
-    }
-  }
-  res.failsafe = cycle_.failsafe().reason();
-  res.failsafe_time = cycle_.failsafe().trigger_time();
+  finish(res);
   res.timing = timing.summary();
-  res.link = link_.stats();
   return res;
 }
 

@@ -113,6 +113,15 @@ class RobotRuntime {
   ConnectResult connect_with_clock(double t, const char* why, ServerClock& clock);
   void write_row(double t_mission, double t_clock, const SensorFrame& frame, const RobotCycleResult& r, bool sent,
                  double late, double compute, bool overrun, long skipped);
+  struct Clock;
+  // Connects (retrying) and sets the clock; false, with res filled in, if the run cannot start.
+  bool start(RuntimeResult& res, Clock& clock);
+  // True if mission time t after t_prev is plausible; else latches failsafe `clock`.
+  bool check_clock(double t, double t_prev, long cycles, long max_cycles, double max_jump);
+  // True if the run ends after the cycle at t_cycle (mission time t as read; res says why).
+  bool run_ends(double t_cycle, double t, int sig, double hold, double period, RuntimeResult& res);
+  // Commands the safe state, flushes the log and fills in the failsafe and link of res.
+  void finish(RuntimeResult& res);
 
   RobotLink& link_;
   RobotCycle& cycle_;
@@ -128,6 +137,7 @@ class RobotRuntime {
   bool log_failed_ = false;  // a write to the log failed: the run ends with failsafe log_write
   std::string log_error_;
   std::string clock_error_;
+  const std::atomic<int>* stop_ = nullptr;
 };
 
 }  // namespace glidetrack
