@@ -9,7 +9,7 @@
 
 #include "glidetrack/robot/failsafe.h"
 #include "glidetrack/robot/line_buffer.h"
-#include "glidetrack/robot/loop_timing.h"
+#include "glidetrack/loop/loop_timing.h"
 
 using namespace glidetrack;
 

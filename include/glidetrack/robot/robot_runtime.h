@@ -34,7 +34,7 @@
 
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/robot/robot_cycle.h"
-#include "glidetrack/robot/loop_timing.h"
+#include "glidetrack/loop/loop_timing.h"
 #include "glidetrack/robot/robot_link.h"
 
 namespace glidetrack {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "glidetrack/robot/loop_timing.h"
+#include "glidetrack/loop/loop_timing.h"
 
 #include <time.h>
 
