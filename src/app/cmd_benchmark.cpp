@@ -99,7 +99,8 @@ std::string write_report(const BenchmarkSpec& spec, Split split, const std::vect
 // run.json of a benchmark or a merge: the split, its seed, the controllers and threads.
 RunRecord benchmark_record(const std::string& command, const std::string& file, const BenchmarkSpec& spec, Split split,
                            const std::filesystem::path& out, int threads) {
-  RunRecord record(command, file, integrator_name(spec.sim.integrator), out);
+  RunRecord record(command, file, out);
+  record.info().integrator = integrator_name(spec.sim.integrator);
   record.extra()["split"] = to_string(split);
   record.extra()["seed"] = split_settings(spec, split).seed;
   record.extra()["controllers"] = spec.controllers.size();
@@ -116,15 +117,15 @@ int run_and_record(RunRecord& record, const BenchmarkOptions& opt, const std::st
   } catch (const Interrupted& e) {
     const std::string message = std::string(e.what()) + "; " + not_written + " not written";
     std::cerr << "error: " << what << ": " << message << "\n";
-    return record.finish(exit_code_for_signal(e.signal()), "interrupted", message);
+    return record.finish(exit_code_for_signal(e.signal()), StopReason::kInterrupted, message);
   } catch (const LogWriteError& e) {
     std::cerr << "error: " << what << ": " << e.what() << "\n";
-    return record.finish(kExitFailure, "write_error", e.what());
+    return record.finish(kExitFailure, StopReason::kWriteError, e.what());
   }
   int plot_status = 0;
   if (plot) plot_status = run_plot_script("plot_benchmark.py", opt.out, opt.quiet);
   record.extra()["plots"] = plot ? (plot_status == 0 ? "written" : "failed") : "skipped";
-  return record.finish(plot_status == 0 ? kExitOk : kExitFailure, "completed");
+  return record.finish(plot_status == 0 ? kExitOk : kExitFailure, StopReason::kCompleted);
 }
 
 int run_benchmark_command(BenchmarkOptions opt) {

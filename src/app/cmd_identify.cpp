@@ -20,6 +20,7 @@
 #include "command_registry.h"
 #include "data_dir.h"
 #include "progress.h"
+#include "run_record.h"
 #include "glidetrack/identification/identification.h"
 #include "glidetrack/identification/identification_config.h"
 #include "glidetrack/identification/identification_report.h"
@@ -50,7 +51,6 @@ struct IdentifyOptions {
 
 int run_identify(IdentifyOptions opt) {
   namespace fs = std::filesystem;
-  const auto start = std::chrono::steady_clock::now();
   opt.file = resolve_config(opt.file, "identification", "run");
   const IdentificationConfig config = load_identification_config(opt.file);
   // Synthetic logs are written (one row per control step) and read back: refuse before
@@ -75,24 +75,10 @@ int run_identify(IdentifyOptions opt) {
   problem.pso = config.pso;
   if (opt.threads >= 0) problem.pso.threads = opt.threads;
   if (opt.seed_option->count() > 0) problem.pso.seed = opt.seed;
-  RunInfo info;
-  info.command = "identify";
-  info.arguments = command_line();
-  info.scenario = opt.file;
-  info.scenario_sha256 = sha256_file_hex(opt.file);
+  RunRecord record("identify", opt.file, out);
+  RunInfo& info = record.info();
   info.integrator = integrator_name(IntegratorKind::kRk4);  // every log is replayed with RK4 (trajectory_cost.h)
   info.extra["start_vehicle"] = config.vehicle_file;
-  auto finish = [&](int code) {
-    info.input_files = recorded_input_files();  // the files read since info was made too
-    info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    try {
-      write_run_info(info, (out / "run.json").string());
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      if (code == kExitOk) code = kExitFailure;
-    }
-    return code;
-  };
   problem.refinement = config.refinement;
   problem.identifiability = config.identifiability;
   const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
@@ -113,7 +99,7 @@ int run_identify(IdentifyOptions opt) {
       progress.set(static_cast<std::size_t>(h.iteration), detail);
     });
     progress.finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall = record.elapsed();
     write_identification_outputs(opt.out, opt.file, problem, result, config.truth ? &*config.truth : nullptr, wall);
 
     int plot_status = 0;
@@ -121,7 +107,6 @@ int run_identify(IdentifyOptions opt) {
       plot_status = run_plot_script("plot_identification.py", opt.out, opt.quiet);
     }
 
-    info.stop_reason = "completed";
     info.extra["pso_stop_reason"] = result.pso.stop_reason;
     info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
     info.extra["cost_start"] = result.cost_start;
@@ -132,7 +117,7 @@ int run_identify(IdentifyOptions opt) {
     info.extra["particles"] = problem.pso.particles;
     info.extra["seed"] = problem.pso.seed;
     info.extra["swarm_wall_time_s"] = result.pso.history.back().elapsed_s;
-    const int code = finish(plot_status == 0 ? kExitOk : kExitFailure);
+    const int code = record.finish(plot_status == 0 ? kExitOk : kExitFailure, StopReason::kCompleted);
 
     if (!opt.quiet)
       std::cout << "identified " << result.parameters.size() << " parameters: cost " << result.cost_start << " -> "
@@ -144,15 +129,12 @@ int run_identify(IdentifyOptions opt) {
     return kExitBadInput;
   } catch (const Interrupted& e) {
     if (!opt.quiet) std::fprintf(stderr, "\n");
-    info.stop_reason = "interrupted";
-    info.message = std::string(e.what()) + "; no vehicle file written";
-    std::cerr << "error: " << opt.file << ": " << info.message << "\n";
-    return finish(exit_code_for_signal(e.signal()));
+    const std::string message = std::string(e.what()) + "; no vehicle file written";
+    std::cerr << "error: " << opt.file << ": " << message << "\n";
+    return record.finish(exit_code_for_signal(e.signal()), StopReason::kInterrupted, message);
   } catch (const LogWriteError& e) {
-    info.stop_reason = "write_error";
-    info.message = e.what();
-    std::cerr << "error: " << opt.file << ": " << info.message << "\n";
-    return finish(kExitFailure);
+    std::cerr << "error: " << opt.file << ": " << e.what() << "\n";
+    return record.finish(kExitFailure, StopReason::kWriteError, e.what());
   }
 }
 

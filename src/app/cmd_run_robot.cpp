@@ -16,6 +16,7 @@
 #include "cli_support.h"
 #include "command_registry.h"
 #include "data_dir.h"
+#include "run_record.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/robot/robot_config.h"
@@ -44,7 +45,6 @@ void add_timing(RunInfo& info, const char* name, const Percentiles& p) {
 }
 
 int run_robot(const RunRobotOptions& opt) {
-  const auto start = std::chrono::steady_clock::now();
   const std::string config_file = resolve_config(opt.config, "robot", "config");
   RunRobotConfig cfg = load_run_robot_config(config_file);
   if (!opt.host.empty()) cfg.link.host = opt.host;
@@ -77,6 +77,7 @@ int run_robot(const RunRobotOptions& opt) {
   RobotRuntime runtime(link, cycle, cfg.runtime);
 
   const std::filesystem::path out = prepare_output_dir(opt.out);
+  RunRecord record("run-robot", config_file, out);
   runtime.open_log((out / "log.csv").string());
   runtime.open_events((out / "events.log").string(), !opt.quiet);
 
@@ -84,29 +85,20 @@ int run_robot(const RunRobotOptions& opt) {
   x0.x = cfg.launch.x;
   // SIGINT/SIGTERM (cli_support.h) set the stop request; the runtime polls it every cycle.
   const RuntimeResult r = runtime.run(x0, cfg.launch.achieved, g_interrupt_signal);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  RunInfo info;
-  info.command = "run-robot";
-  info.arguments = command_line();
-  info.scenario = config_file;
-  info.scenario_sha256 = sha256_file_hex(config_file);
-  info.wall_time_s = wall;
+  RunInfo& info = record.info();
   info.control_steps = r.cycles;
   info.t_end = r.t_end;
+  StopReason reason = StopReason::kFailsafe;
   if (r.completed)
-    info.stop_reason = "completed";
+    reason = StopReason::kCompleted;
   else if (r.failsafe == FailsafeReason::kSignal)
-    info.stop_reason = "interrupted";
+    reason = StopReason::kInterrupted;
   else if (r.failsafe == FailsafeReason::kLogWrite)
-    info.stop_reason = "write_error";
+    reason = StopReason::kWriteError;
   else if (r.failsafe == FailsafeReason::kClock)
-    info.stop_reason = "clock";
+    reason = StopReason::kClock;
   else if (r.cycles == 0)
-    info.stop_reason = "no_connection";
-  else
-    info.stop_reason = "failsafe";
-  info.message = r.message;
+    reason = StopReason::kNoConnection;
   info.extra["controller"] = cfg.controller.name;
   info.extra["reference"] = cfg.reference_name;
   info.extra["server"] = cfg.link.host + ":" + std::to_string(cfg.link.port);
@@ -125,12 +117,7 @@ int run_robot(const RunRobotOptions& opt) {
   int code = kExitFailure;
   if (r.completed) code = kExitOk;
   if (r.failsafe == FailsafeReason::kSignal) code = exit_code_for_signal(interrupt_requested());
-  try {
-    write_run_info(info, (out / "run.json").string());
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    if (code == kExitOk) code = kExitFailure;
-  }
+  code = record.finish(code, reason, r.message);
 
   const bool ok = r.completed || r.failsafe == FailsafeReason::kSignal;
   if (!ok && opt.quiet) std::cerr << "run-robot: " << r.message << "\n";

@@ -14,6 +14,7 @@
 #include "cli_support.h"
 #include "command_registry.h"
 #include "data_dir.h"
+#include "run_record.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/run_info.h"
@@ -35,10 +36,8 @@ struct SimulateOptions {
 };
 
 int run_simulate(SimulateOptions opt) {
-  const auto start = std::chrono::steady_clock::now();
   opt.scenario = resolve_config(opt.scenario, "scenarios", "scenario");
   const Scenario sc = load_scenario_file(opt.scenario);
-  const std::string sha = sha256_file_hex(opt.scenario);
   const GliderModel model(sc.vehicle);
   const InputSchedule schedule(sc.inputs);
 
@@ -56,6 +55,7 @@ int run_simulate(SimulateOptions opt) {
   }
 
   const std::filesystem::path out = prepare_output_dir(opt.out);
+  RunRecord record("simulate", opt.scenario, out);
   const std::string log_path = (out / "log.csv").string();
   InputSchedule::Cursor cursor = schedule.cursor();
 
@@ -63,7 +63,8 @@ int run_simulate(SimulateOptions opt) {
   long rows_logged = 0;
   double t_logged = 0.0;
   SimulationResult result;
-  std::string stop_reason, message;
+  StopReason stop_reason = StopReason::kCompleted;
+  std::string message;
   int code = kExitOk;
   std::unique_ptr<CsvLog> log;
   try {
@@ -77,15 +78,15 @@ int run_simulate(SimulateOptions opt) {
           ++rows_logged;
           t_logged = t;
         });
-    stop_reason = result.reason == StopReason::kCompleted ? "completed" : "non_finite";
+    stop_reason = result.reason;
     message = result.message;
     if (result.reason != StopReason::kCompleted) code = kExitFailure;
   } catch (const Interrupted& e) {
-    stop_reason = "interrupted";
+    stop_reason = StopReason::kInterrupted;
     message = std::string(e.what()) + " at t = " + std::to_string(t_logged) + " s; the log holds every row up to it";
     code = exit_code_for_signal(e.signal());
   } catch (const LogWriteError& e) {
-    stop_reason = "write_error";
+    stop_reason = StopReason::kWriteError;
     message = e.what();
     code = kExitFailure;
   }
@@ -93,42 +94,31 @@ int run_simulate(SimulateOptions opt) {
     try {
       log->close();  // every complete row reaches the file, or the error is known
     } catch (const LogWriteError& e) {
-      if (stop_reason != "write_error") {
-        stop_reason = "write_error";
+      if (stop_reason != StopReason::kWriteError) {
+        stop_reason = StopReason::kWriteError;
         message = e.what();
         if (code == kExitOk || code == kExitFailure) code = kExitFailure;
       }
     }
   }
-  const bool write_failed = stop_reason == "write_error";
+  const bool write_failed = stop_reason == StopReason::kWriteError;
+  const bool interrupted = stop_reason == StopReason::kInterrupted;
   const long rows_in_file = log ? log->rows_written() : 0;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = record.elapsed();
 
-  RunInfo info;
-  info.command = "simulate";
-  info.arguments = command_line();
-  info.scenario = opt.scenario;
-  info.scenario_sha256 = sha;
-  info.wall_time_s = wall;
+  RunInfo& info = record.info();
   info.integrator = integrator_name(sc.settings.integrator);
-  info.control_steps = write_failed ? rows_in_file : (stop_reason == "interrupted" ? rows_logged : result.control_steps);
+  info.control_steps = write_failed ? rows_in_file : (interrupted ? rows_logged : result.control_steps);
   if (sc.settings.integrator == IntegratorKind::kRk4 && *info.control_steps > 0)
     info.integration_steps = (*info.control_steps - 1) * substeps_per_control(sc.settings);
   info.t_end = write_failed ? static_cast<double>(std::max(rows_in_file - 1, 0L)) * sc.settings.control_period
-                            : (stop_reason == "interrupted" ? t_logged : result.t_end);
-  info.stop_reason = stop_reason;
-  info.message = message;
+                            : (interrupted ? t_logged : result.t_end);
   info.extra["vehicle"] = sc.vehicle_file;
   info.extra["duration_s"] = sc.settings.duration;
   info.extra["step_s"] = sc.settings.dt;
   info.extra["control_period_s"] = sc.settings.control_period;
   info.extra["log_rows"] = rows_in_file;
-  try {
-    write_run_info(info, (out / "run.json").string());
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    if (code == kExitOk) code = kExitFailure;
-  }
+  code = record.finish(code, stop_reason, message);
 
   if (code != kExitOk) {
     std::cerr << "error: " << opt.scenario << ": " << message << "\n"

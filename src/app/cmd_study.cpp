@@ -9,7 +9,6 @@
 // Exit codes: 0 done; 1 a run turned non-finite, a log could not be written or plotting failed;
 // 2 bad input (a study whose logs would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM.
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +20,7 @@
 #include "command_registry.h"
 #include "data_dir.h"
 #include "progress.h"
+#include "run_record.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/scenario_file.h"
@@ -58,7 +58,6 @@ void require_study_logs_fit(const ConfigNode& root, const StudyFile& study, std:
 }
 
 int run_study_command(StudyOptions opt) {
-  const auto start = std::chrono::steady_clock::now();
   opt.file = resolve_config(opt.file, "studies", "study");
   const ConfigNode root = ConfigNode::load_file(opt.file);
   StudyFile study = read_study_file(root);
@@ -73,25 +72,11 @@ int run_study_command(StudyOptions opt) {
   require_study_logs_fit(root, study, opt.max_log_bytes);
   const std::filesystem::path out = prepare_output_dir(opt.out);
 
-  RunInfo info;
-  info.command = "study";
-  info.arguments = command_line();
-  info.scenario = opt.file;
-  info.scenario_sha256 = sha256_file_hex(opt.file);
+  RunRecord record("study", opt.file, out);
+  RunInfo& info = record.info();
   info.extra["kind"] = study.kind();
   info.extra["threads"] = threads;
   if (const std::optional<std::uint64_t> seed = study.seed()) info.extra["seed"] = *seed;
-  auto finish = [&](int code) {
-    info.input_files = recorded_input_files();  // the files read since info was made too
-    info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    try {
-      write_run_info(info, (out / "run.json").string());
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      if (code == kExitOk) code = kExitFailure;
-    }
-    return code;
-  };
 
   // Each run's length, and the study's: the logged samples of all runs, and the latest time
   // any of them reached.
@@ -113,7 +98,7 @@ int run_study_command(StudyOptions opt) {
                   << (r.trial >= 0 ? " trial " + std::to_string(r.trial) : std::string()) << ": " << r.message << "\n";
       Json run = {{"trajectory", r.trajectory}, {"controller", r.controller}};
       if (r.trial >= 0) run["trial"] = r.trial;
-      run["stop_reason"] = r.completed ? "completed" : "non_finite";
+      run["stop_reason"] = to_string(r.completed ? StopReason::kCompleted : StopReason::kNonFinite);
       run["control_steps"] = r.control_steps;
       run["t_end"] = r.t_end;
       if (!r.log_path.empty()) run["log"] = std::filesystem::path(r.log_path).lexically_relative(out).generic_string();
@@ -124,17 +109,14 @@ int run_study_command(StudyOptions opt) {
     write_study_report(report, opt.out);
   } catch (const Interrupted& e) {
     // Every log written so far ends on a complete row; the tables need every run.
-    info.stop_reason = "interrupted";
-    info.message = std::string(e.what()) + "; rms.json and table.md not written";
-    std::cerr << "error: " << opt.file << ": " << info.message << "\n";
-    return finish(exit_code_for_signal(e.signal()));
+    const std::string message = std::string(e.what()) + "; rms.json and table.md not written";
+    std::cerr << "error: " << opt.file << ": " << message << "\n";
+    return record.finish(exit_code_for_signal(e.signal()), StopReason::kInterrupted, message);
   } catch (const LogWriteError& e) {
-    info.stop_reason = "write_error";
-    info.message = e.what();
-    std::cerr << "error: " << opt.file << ": " << info.message << "\n";
-    return finish(kExitFailure);
+    std::cerr << "error: " << opt.file << ": " << e.what() << "\n";
+    return record.finish(kExitFailure, StopReason::kWriteError, e.what());
   }
-  const double sim_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double sim_wall = record.elapsed();
 
   if (!opt.quiet) std::cout << report.table << "\n";
 
@@ -148,14 +130,14 @@ int run_study_command(StudyOptions opt) {
   }
 
   info.integrator = integrator_name(study.sim().integrator);
-  info.stop_reason = report.all_completed ? "completed" : "non_finite";
   info.control_steps = control_steps;
   info.t_end = t_end;
   info.extra["runs"] = report.run_count;
   info.extra["simulation_wall_time_s"] = sim_wall;
   info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
   info.extra["run_results"] = std::move(run_results);
-  const int code = finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk);
+  const int code = record.finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk,
+                                 report.all_completed ? StopReason::kCompleted : StopReason::kNonFinite);
   if (!opt.quiet)
     std::cout << "study written to " << opt.out << " (" << report.run_count << " runs, " << sim_wall
               << " s simulation)\n";

@@ -37,7 +37,8 @@ int run_tune_command(TuneOptions opt) {
   const TuningSpec spec = read_tuning(root);
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const int threads = thread_count(opt.threads);
-  RunRecord record("tune", opt.file, integrator_name(spec.benchmark.sim.integrator), out);
+  RunRecord record("tune", opt.file, out);
+  record.info().integrator = integrator_name(spec.benchmark.sim.integrator);
   record.extra()["preset"] = spec.preset.name;
   record.extra()["cases"] = spec.cases;
   record.extra()["threads"] = threads;
@@ -59,12 +60,12 @@ int run_tune_command(TuneOptions opt) {
   } catch (const Interrupted& e) {
     const std::string message = std::string(e.what()) + "; summary.md and tuned.yaml not written";
     std::cerr << "error: " << opt.file << ": " << message << "\n";
-    return record.finish(exit_code_for_signal(e.signal()), "interrupted", message);
+    return record.finish(exit_code_for_signal(e.signal()), StopReason::kInterrupted, message);
   } catch (const LogWriteError& e) {
     std::cerr << "error: " << opt.file << ": " << e.what() << "\n";
-    return record.finish(kExitFailure, "write_error", e.what());
+    return record.finish(kExitFailure, StopReason::kWriteError, e.what());
   }
-  return record.finish(kExitOk, "completed");
+  return record.finish(kExitOk, StopReason::kCompleted);
 }
 
 std::function<int()> setup(CLI::App& app) {

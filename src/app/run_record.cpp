@@ -9,18 +9,16 @@
 
 namespace glidetrack::app {
 
-RunRecord::RunRecord(const std::string& command, const std::string& file, const std::string& integrator,
-                     const std::filesystem::path& out)
+RunRecord::RunRecord(const std::string& command, const std::string& file, const std::filesystem::path& out)
     : out_(out), start_(std::chrono::steady_clock::now()) {
   info_.command = command;
   info_.arguments = command_line();
   info_.scenario = file;
   info_.scenario_sha256 = sha256_file_hex(file);
-  info_.integrator = integrator;
 }
 
-int RunRecord::finish(int code, const std::string& stop_reason, const std::string& message) {
-  info_.stop_reason = stop_reason;
+int RunRecord::finish(int code, StopReason reason, const std::string& message) {
+  info_.stop_reason = reason;
   info_.message = message;
   info_.input_files = recorded_input_files();  // the files read since the record was made too
   info_.wall_time_s = elapsed();

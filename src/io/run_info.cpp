@@ -3,6 +3,19 @@
 
 namespace glidetrack {
 
+const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::kCompleted: return "completed";
+    case StopReason::kNonFinite: return "non_finite";
+    case StopReason::kInterrupted: return "interrupted";
+    case StopReason::kWriteError: return "write_error";
+    case StopReason::kFailsafe: return "failsafe";
+    case StopReason::kClock: return "clock";
+    case StopReason::kNoConnection: return "no_connection";
+  }
+  return "unknown";
+}
+
 Json run_info_json(const RunInfo& info) {
   const BuildInfo& build = build_info();
   Json j = Json::object();
@@ -19,7 +32,7 @@ Json run_info_json(const RunInfo& info) {
   if (info.control_steps) j["control_steps"] = *info.control_steps;
   if (info.integration_steps || info.control_steps) j["integration_steps"] = info.integration_steps ? Json(*info.integration_steps) : Json();
   if (info.t_end) j["t_end"] = *info.t_end;
-  j["stop_reason"] = info.stop_reason;
+  j["stop_reason"] = to_string(info.stop_reason);
   j["message"] = info.message;
   Json files = Json::array();
   for (const InputFile& f : info.input_files) files.push_back({{"path", f.path}, {"sha256", f.sha256}, {"bytes", f.bytes}});

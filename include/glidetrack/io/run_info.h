@@ -9,6 +9,7 @@
 
 #include "glidetrack/io/input_files.h"
 #include "glidetrack/io/json.h"
+#include "glidetrack/io/stop_reason.h"
 #include "glidetrack/version.h"
 
 namespace glidetrack {
@@ -23,7 +24,7 @@ struct RunInfo {
   std::optional<long> control_steps;   ///< logged samples (one per control step); not written when unset
   std::optional<long> integration_steps;  ///< fixed integration steps taken; null when not counted
   std::optional<double> t_end;         ///< time of the last logged sample [s]; not written when unset
-  std::string stop_reason;             ///< "completed", "non_finite", ...
+  StopReason stop_reason = StopReason::kCompleted;  ///< written by its name (stop_reason.h)
   std::string message;                 ///< why the run stopped early; empty otherwise
   /// Every file the process read (io/input_files.h), taken when the RunInfo is made.
   std::vector<InputFile> input_files = recorded_input_files();

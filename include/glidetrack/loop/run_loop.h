@@ -17,6 +17,7 @@
 #include <string>
 #include <type_traits>
 
+#include "glidetrack/io/stop_reason.h"
 #include "glidetrack/loop/plant_simulator.h"
 #include "glidetrack/loop/simulation_settings.h"
 #include "glidetrack/model/glider_model.h"
@@ -24,11 +25,8 @@
 
 namespace glidetrack {
 
-/// How a run ended.
-enum class StopReason { kCompleted, kNonFinite };
-
 struct SimulationResult {
-  StopReason reason = StopReason::kCompleted;
+  StopReason reason = StopReason::kCompleted;  ///< kCompleted or kNonFinite
   double t_end = 0.0;         ///< time of the last logged sample [s]
   long control_steps = 0;     ///< number of logged samples
   std::string message;        ///< why the run stopped early, naming time and variable
