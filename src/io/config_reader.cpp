@@ -38,18 +38,6 @@ std::string join_key(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Prefer the shortest form that reads back to the same double.
-  for (int p = 1; p <= 17; ++p) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%.*g", p, v);
-    if (std::strtod(s, nullptr) == v) return s;
-  }
-  return buf;
-}
-
 std::string join_words(const std::vector<std::string>& words) {
   std::string s;
   for (std::size_t i = 0; i < words.size(); ++i) {
@@ -118,6 +106,22 @@ bool is_decimal_number(const std::string& s) {
     if (digits() == 0) return false;
   }
   return i == n;
+}
+
+std::string shortest_decimal(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
+  char buf[32];
+  // Whole numbers below 1e7 read best as they are: "700", "100000", not "7e+02".
+  if (v == std::floor(v) && std::abs(v) < 1e7) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  for (int p = 1; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v) return buf;
+  }
+  return buf;
 }
 
 ConfigError::ConfigError(std::string file, int line, std::string key_path, std::string what)
@@ -386,6 +390,9 @@ void ConfigNode::allow_keys(const std::vector<std::string>& keys) const {
 }
 
 ConfigNode ConfigNode::at(const std::string& key) const { return required_child(key, "a value"); }
+ConfigNode ConfigNode::at(const std::string& key, const std::string& expectation) const {
+  return required_child(key, expectation.c_str());
+}
 
 std::vector<ConfigNode> ConfigNode::elements() const {
   if (!is_sequence()) fail("expected a sequence, got " + describe());
@@ -473,7 +480,7 @@ double ConfigNode::get_double(const std::string& key, double lo, double hi) cons
   const ConfigNode c = required_child(key, "a number");
   const double v = c.as_double();
   if (!(v >= lo && v <= hi))
-    c.fail("expected a number in [" + format_number(lo) + ", " + format_number(hi) + "], got " + c.describe());
+    c.fail("expected a number in [" + shortest_decimal(lo) + ", " + shortest_decimal(hi) + "], got " + c.describe());
   return v;
 }
 

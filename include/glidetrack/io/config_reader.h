@@ -93,6 +93,8 @@ class ConfigNode {
 
   /// Child of a map; ConfigError if missing or if this is not a map.
   ConfigNode at(const std::string& key) const;
+  /// The same, a missing key reported as "expected <expectation> (required key), got no such key".
+  ConfigNode at(const std::string& key, const std::string& expectation) const;
   /// Elements of a sequence; ConfigError if this is not a sequence.
   std::vector<ConfigNode> elements() const;
   /// Keys of a map, in file order (all marked used).
