@@ -11,48 +11,9 @@
 
 namespace glidetrack {
 
-
 void validate(const BacksteppingConfig& c) {
-  const BacksteppingGains& g = c.gains;
-  for (double k : {g.k_z, g.k_psi, g.k_xi, g.k1, g.k2, g.k3})
-    if (!(std::isfinite(k) && k > 0.0)) throw std::invalid_argument("backstepping gains must be finite and > 0");
-  if (!(std::isfinite(c.errors.c) && c.errors.c >= 0.0 && c.errors.c < 1.57079632679489661923))
-    throw std::invalid_argument("c must lie in [0, pi/2)");
-  if (!(c.errors.eps0 > 0.0 && c.errors.l > c.errors.eps0))
-    throw std::invalid_argument("the e_psi regularisation needs 0 < eps0 < l");
-  const SideslipYawGains& s = c.sideslip;
-  for (double k : {s.k_psi, s.k_r, s.k_v, s.tau_r, s.tau_v, s.v_min})
-    if (!(std::isfinite(k) && k > 0.0)) throw std::invalid_argument("sideslip yaw gains must be finite and > 0");
-  const TurnRateYawGains& r = c.turn_rate;
-  if (!(std::isfinite(r.k_psi) && r.k_psi > 0.0 && std::isfinite(r.v_min) && r.v_min > 0.0 &&
-        r.tail_budget > 0.0 && r.tail_budget <= 1.0 && std::isfinite(r.heading_distance) && r.heading_distance > 0.0 &&
-        std::isfinite(r.lookahead) && r.lookahead >= 0.0 &&
-        std::isfinite(r.tail_filter) && r.tail_filter >= 0.0))
-    throw std::invalid_argument(
-        "turn-rate yaw gains need k_psi > 0, heading_distance > 0, tail_budget in (0, 1], v_min > 0, "
-        "lookahead >= 0, tail_filter >= 0");
-  const IntegralGains& ig = c.integral;
-  if (!(std::isfinite(ig.depth) && ig.depth >= 0.0 && std::isfinite(ig.cross_track) && ig.cross_track >= 0.0 &&
-        std::isfinite(ig.depth_max) && ig.depth_max > 0.0 && std::isfinite(ig.cross_max) && ig.cross_max > 0.0 &&
-        std::isfinite(ig.v_min) && ig.v_min > 0.0))
-    throw std::invalid_argument(
-        "integral gains need depth, cross_track >= 0, depth_max > 0, cross_max > 0, v_min > 0");
-  const GlidePathGains& gp = c.glide_path;
-  if (!(std::isfinite(gp.k_t) && gp.k_t >= 0.0 && std::isfinite(gp.k_i) && gp.k_i >= 0.0 && gp.max_ratio > 0.0 &&
-        gp.max_ratio < 1.0 && std::isfinite(gp.fold_margin) && gp.fold_margin >= 0.0))
-    throw std::invalid_argument("glide-path gains need k_t, k_i >= 0, max_ratio in (0, 1), fold_margin >= 0");
-  if (!(std::isfinite(gp.depth_allowance) && gp.depth_allowance >= 0.0 && std::isfinite(gp.depth_return) &&
-        gp.depth_return > 0.0 && std::isfinite(gp.min_depth)))
-    throw std::invalid_argument("the sink-rate governor needs depth_allowance >= 0, depth_return > 0 and a finite min_depth");
-  const CurrentObserverGains& co = c.current_observer;
-  if (!(std::isfinite(co.time_constant) && co.time_constant >= 0.0 && std::isfinite(co.max_speed) && co.max_speed > 0.0))
-    throw std::invalid_argument("the current observer needs time_constant >= 0 and max_speed > 0");
-  if (co.active() && c.yaw != YawChannel::kTurnRate)
-    throw std::invalid_argument("the current observer needs the turn-rate yaw channel");
-  if (!(ig.depth < g.k1 * g.k_z))
-    throw std::invalid_argument("the depth integral gain must be below k1 * k_z, or the depth loop is unstable");
-  if (ig.cross_track > 0.0 && c.yaw != YawChannel::kTurnRate)
-    throw std::invalid_argument("cross-track integral action needs the turn-rate yaw channel");
+  if (const std::string problem = check_params(c); !problem.empty())
+    throw std::invalid_argument("backstepping preset: " + problem);
   validate(c.limits);
 }
 

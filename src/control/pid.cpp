@@ -9,9 +9,8 @@
 namespace glidetrack {
 
 void validate(const PidConfig& c) {
-  for (const PidGains* g : {&c.yaw, &c.pitch, &c.depth})
-    for (double k : {g->kp, g->ki, g->kd})
-      if (!(std::isfinite(k) && k >= 0.0)) throw std::invalid_argument("PID gains must be finite and >= 0");
+  if (const std::string problem = check_params(c); !problem.empty())
+    throw std::invalid_argument("pid preset: " + problem);
   validate(c.limits);
 }
 

@@ -41,43 +41,95 @@
 #include "glidetrack/actuators/actuators.h"
 #include "glidetrack/control/controller.h"
 #include "glidetrack/control/error_dynamics.h"
+#include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
 
 namespace glidetrack {
 
-/// Gains of Eq. (10); all > 0.
+// Every gain below is declared once, in the ParamSchema that follows its struct: key in the
+// preset file, unit, valid range, whether a preset must give it, and its meaning
+// (docs/parameters.md is generated from these declarations).
+
+/// Gains of Eq. (10).
 struct BacksteppingGains {
-  double k_z = 1.0, k_psi = 1.0, k_xi = 1.0;  ///< position-like gains [1/s^2]
-  double k1 = 10.0, k2 = 1.0, k3 = 2.0;       ///< velocity-like gains [1/s]
+  double k_z = 1.0, k_psi = 1.0, k_xi = 1.0;  ///< position-like gains
+  double k1 = 10.0, k2 = 1.0, k3 = 2.0;       ///< velocity-like gains
 };
 
-/// Gains of the sideslip yaw channel; all > 0.
+template <>
+struct ParamSchema<BacksteppingGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = BacksteppingGains;
+    v.field(number("k_z", &G::k_z, "1/s^2", positive(), "Eq. (10): gain of the depth error e_z in zeta_1_dot"));
+    v.field(number("k_psi", &G::k_psi, "1/s^2", positive(), "Eq. (10): gain of the yaw error e_psi in zeta_2_dot"));
+    v.field(number("k_xi", &G::k_xi, "1/s^2", positive(), "Eq. (10): gain of the pitch error xi in zeta_3_dot"));
+    v.field(number("k1", &G::k1, "1/s", positive(), "Eq. (10): decay rate of zeta_1 (depth)"));
+    v.field(number("k2", &G::k2, "1/s", positive(), "Eq. (10): decay rate of zeta_2 (yaw)"));
+    v.field(number("k3", &G::k3, "1/s", positive(), "Eq. (10): decay rate of zeta_3 (pitch)"));
+  }
+};
+
+/// Gains of the sideslip yaw channel.
 struct SideslipYawGains {
-  double k_psi = 0.15;   ///< yaw-error gain of the virtual yaw rate [1/s]
-  double k_r = 0.5;      ///< yaw-rate error gain [1/s]
-  double k_v = 0.5;      ///< sway-velocity error gain [1/s]
-  double tau_r = 1.0;    ///< command-filter time constant of the virtual yaw rate [s]
-  double tau_v = 1.0;    ///< command-filter time constant of the virtual sway velocity [s]
-  double v_min = 0.01;   ///< below this speed the tail has no authority and is centred [m/s]
+  double k_psi = 0.15;
+  double k_r = 0.5;
+  double k_v = 0.5;
+  double tau_r = 1.0;
+  double tau_v = 1.0;
+  double v_min = 0.01;
+};
+
+template <>
+struct ParamSchema<SideslipYawGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = SideslipYawGains;
+    v.field(number("k_psi", &G::k_psi, "1/s", positive(), "yaw-error gain of the virtual yaw rate w3"));
+    v.field(number("k_r", &G::k_r, "1/s", positive(), "gain of the yaw-rate error w3 - w3_c"));
+    v.field(number("k_v", &G::k_v, "1/s", positive(), "gain of the sway-velocity error v2 - v2_c"));
+    v.field(number("tau_r", &G::tau_r, "s", positive(), "time constant of the command filter of the virtual yaw rate"));
+    v.field(number("tau_v", &G::tau_v, "s", positive(),
+                   "time constant of the command filter of the virtual sway velocity"));
+    v.field(number("v_min", &G::v_min, "m/s", positive(), "below this speed the tail has no authority and is centred"));
+  }
 };
 
 /// Gains of the turn-rate yaw channel (docs/control.md).
 struct TurnRateYawGains {
-  double k_psi = 0.12;       ///< heading-error gain of the wanted yaw rate [1/s], > 0
-  /// The heading gain is at most V / heading_distance [m], > 0: the heading converges over a
-  /// distance travelled rather than a time, because the lateral mode it acts through slows with V.
+  double k_psi = 0.12;
   double heading_distance = 0.25;
-  double tail_budget = 0.6;  ///< share of the tail range the wanted yaw rate may use, in (0, 1]
-  /// Below this speed the tail is centred [m/s], > 0. Only a numerical floor: the steady yaw-rate
-  /// gain G scales with V, and the wanted yaw rate is bounded by G, so the tail stays within its
-  /// budget at any speed.
+  double tail_budget = 0.6;
   double v_min = 0.002;
-  /// Distance ahead of P_d along the reference's horizontal direction at which the heading loop
-  /// aims [m], >= 0; 0 aims at P_d itself (e_psi of Eq. 6).
   double lookahead = 1.5;
-  /// Time constant of the first-order filter on the tail command [s], >= 0 (0: none). It keeps
-  /// estimate noise off the servo; the lateral mode it drives is slower still.
   double tail_filter = 2.0;
+};
+
+template <>
+struct ParamSchema<TurnRateYawGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = TurnRateYawGains;
+    v.field(number("k_psi", &G::k_psi, "1/s", positive(),
+                   "heading-error gain of the wanted yaw rate psi_dot_d = eta_dot + k_psi e_psi"));
+    // The heading converges over a distance travelled rather than a time, because the lateral
+    // mode it acts through slows with V.
+    v.field(number("heading_distance", &G::heading_distance, "m", positive(),
+                   "the heading gain is at most V / heading_distance"));
+    v.field(number("tail_budget", &G::tail_budget, "1", in_open_closed(0.0, 1.0),
+                   "share of the tail range the steady yaw rate asked for may use"));
+    // Only a numerical floor: the steady yaw-rate gain G scales with V and the wanted yaw rate
+    // is bounded by G, so the tail stays within its budget at any speed.
+    v.field(number("v_min", &G::v_min, "m/s", positive(), "below this speed the tail is centred"));
+    v.field(number("lookahead", &G::lookahead, "m", non_negative(),
+                   "distance ahead of P_d along the reference at which the heading loop aims; 0: P_d (Eq. 6)"));
+    // The filter keeps estimate noise off the servo; the lateral mode it drives is slower still.
+    v.field(number("tail_filter", &G::tail_filter, "s", non_negative(),
+                   "time constant of the first-order filter on the tail command; 0: none"));
+  }
 };
 
 /// Glide-path scheduling of the recommended design (docs/control.md, "Glide-path scheduling"):
@@ -86,43 +138,78 @@ struct TurnRateYawGains {
 /// horizontal speed at a given sink rate, and it does so monotonically; the pitch that holds it
 /// comes from the model's steady-glide angle of attack, and an integrator on the along-track
 /// error takes up what a wrong model or a current gets wrong. k_t = k_i = 0 (the default) is the
-/// paper's law.
+/// paper's law. The sink-rate governor (docs/control.md, "Sink-rate governor") moves the depth
+/// reference where the speed ratio asks for a glide flatter than the model's shallowest, so
+/// the glider keeps pace along the track at the cost of a depth error.
 struct GlidePathGains {
-  double k_t = 0.0;        ///< along-track error -> horizontal-speed ratio [1/m], >= 0
-  double k_i = 0.0;        ///< its integral [1/(m s)], >= 0
-  double max_ratio = 0.3;  ///< |u_wanted / u_reference - 1| at most this [1], in (0, 1)
-  /// Glide angles stay this share steeper than the model's shallowest (best lift-to-drag)
-  /// glide, so a plant whose polar is worse than the model's is not asked for one past its own.
+  double k_t = 0.0;
+  double k_i = 0.0;
+  double max_ratio = 0.3;
   double fold_margin = 0.3;
-  /// Sink-rate governor (docs/control.md, "Sink-rate governor"): where the horizontal speed
-  /// the speed ratio asks for needs, at the reference's sink rate, a glide flatter than the
-  /// model's shallowest, the depth reference is moved by up to this much [m], >= 0 (0: off),
-  /// so the glider keeps pace along the track at the cost of a depth error.
   double depth_allowance = 0.0;
-  double depth_return = 30.0;  ///< time constant [s] > 0 with which the moved depth returns
-  /// The governor moves the depth reference no shallower than this [m] (nor than z_d, where
-  /// the reference itself is shallower): the surface clearance of the place it flies in.
+  double depth_return = 30.0;
   double min_depth = 0.0;
   bool active() const { return k_t > 0.0 || k_i > 0.0; }
+};
+
+template <>
+struct ParamSchema<GlidePathGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = GlidePathGains;
+    v.field(number("k_t", &G::k_t, "1/m", non_negative(),
+                   "gain from the along-track error to the horizontal-speed ratio; k_t = k_i = 0: the paper's law"));
+    v.field(number("k_i", &G::k_i, "1/(m s)", non_negative(), "gain of the integral of the along-track error"));
+    v.field(number("max_ratio", &G::max_ratio, "1", in_open(0.0, 1.0),
+                   "bound on |u_wanted / u_reference - 1|; below 1, so the wanted horizontal speed stays > 0"));
+    // A plant whose polar is worse than the model's is not asked for a glide past its own.
+    v.field(
+        number("fold_margin", &G::fold_margin, "1", non_negative(),
+               "glide angles stay this share steeper than the model's shallowest (best L/D) one; capped at 65 deg"));
+    v.field(number("depth_allowance", &G::depth_allowance, "m", non_negative(),
+                   "sink-rate governor: the most the depth reference is moved; 0: off")
+                .optional());
+    // An explicit Euler step of the control period: keep it well above that period.
+    v.field(number("depth_return", &G::depth_return, "s", positive(),
+                   "time constant with which the moved depth reference returns")
+                .optional());
+    v.field(number("min_depth", &G::min_depth, "m", non_negative(),
+                   "surface clearance (z = 0 is the surface): the moved depth reference stays below it, and below z_d")
+                .optional());
+  }
 };
 
 /// Integral action of the recommended design (docs/control.md, "Integral action"): slow,
 /// bounded integrators that remove the steady errors a model error or a current leaves in depth
 /// and across the track. All gains 0 (the default) is the paper's law.
 struct IntegralGains {
-  /// Depth: Gamma_1 gains -depth * sigma_z with sigma_z_dot = e_z [1/s^3]; >= 0, and
-  /// depth < k1 * k_z keeps the third-order depth error dynamics Hurwitz.
   double depth = 0.0;
-  double depth_max = 2.0;  ///< bound on sigma_z [m s], > 0 (projection)
-  /// Across the track: the heading loop aims at a point shifted by sigma_n across the track,
-  /// sigma_n_dot = cross_track * e_n [1/s]; >= 0. It takes up a cross current or a yaw-rate
-  /// model error. Only with the turn-rate yaw channel.
+  double depth_max = 2.0;
   double cross_track = 0.0;
-  double cross_max = 1.0;  ///< bound on sigma_n [m], > 0
-  /// The integrators hold below this speed, where the glide has no authority [m/s], > 0.
+  double cross_max = 1.0;
   double v_min = 0.005;
 
   bool active() const { return depth > 0.0 || cross_track > 0.0; }
+};
+
+template <>
+struct ParamSchema<IntegralGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = IntegralGains;
+    // depth < k1 k_z keeps the third-order depth error dynamics Hurwitz (a rule of the preset).
+    v.field(number("depth", &G::depth, "1/s^3", non_negative(),
+                   "Gamma_1 gains -depth sigma_z, sigma_z_dot = e_z; below k1 k_z"));
+    v.field(number("depth_max", &G::depth_max, "m s", positive(), "bound on sigma_z (projection)"));
+    // It takes up a cross current or a yaw-rate model error.
+    v.field(number(
+        "cross_track", &G::cross_track, "1/s", non_negative(),
+        "the heading loop aims sigma_n across the track, sigma_n_dot = cross_track e_n; turn-rate channel only"));
+    v.field(number("cross_max", &G::cross_max, "m", positive(), "bound on sigma_n"));
+    v.field(number("v_min", &G::v_min, "m/s", positive(), "the integrators hold below this speed (no authority)"));
+  }
 };
 
 /// Current observer of the recommended design (docs/control.md, "Current observer"): a
@@ -131,9 +218,21 @@ struct IntegralGains {
 /// heading, and glide-path scheduling asks for the water-relative speed that gives the
 /// reference's ground speed. Only with the turn-rate yaw channel.
 struct CurrentObserverGains {
-  double time_constant = 0.0;  ///< [s], >= 0; 0: off
-  double max_speed = 0.1;      ///< bound on the observed current [m/s], > 0
+  double time_constant = 0.0;
+  double max_speed = 0.1;
   bool active() const { return time_constant > 0.0; }
+};
+
+template <>
+struct ParamSchema<CurrentObserverGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = CurrentObserverGains;
+    v.field(number("time_constant", &G::time_constant, "s", non_negative(),
+                   "time constant of the low-pass filter; 0: off; turn-rate channel only"));
+    v.field(number("max_speed", &G::max_speed, "m/s", positive(), "bound on the observed current").optional());
+  }
 };
 
 /// Integrator states of IntegralGains, GlidePathGains and CurrentObserverGains.
@@ -167,7 +266,60 @@ struct BacksteppingConfig {
   ActuatorLimits limits = ActuatorLimits::paper();  ///< known to the law as inputs
 };
 
-/// Throws std::invalid_argument on non-positive gains or c outside [0, pi/2).
+/// A backstepping preset of config/controllers/*.yaml, in reading order.
+template <>
+struct ParamSchema<BacksteppingConfig> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using C = BacksteppingConfig;
+    v.not_a_parameter(not_a_parameter("name", &C::name, "the preset's key in its file"));
+    v.choice(choice("law", &C::law, {{"full", BacksteppingLaw::kFull}, {"simplified", BacksteppingLaw::kSimplified}},
+                    "full: Eq. (11) solved exactly; simplified: Eq. (19)"));
+    v.choice(choice("yaw", &C::yaw,
+                    {{"sideslip", YawChannel::kSideslip},
+                     {"turn_rate", YawChannel::kTurnRate},
+                     {"faithful", YawChannel::kFaithful}},
+                    "yaw channel: turn_rate (recommended), sideslip (through v2), faithful (u3 = Gamma_2 / f23)"));
+    v.field(number("c", "errors.c", &C::errors, &ErrorSettings::c, "rad", in_closed_open(0.0, kHalfPi, "[0, pi/2)"),
+                   "Eq. (8): weight of the planar error in xi; 0 gives the baseline design"));
+    v.block(block("gains", &C::gains, "gains of Eq. (10)"));
+    v.block(block("sideslip", &C::sideslip, "gains of the sideslip yaw channel (command-filtered backstepping)")
+                .when([](const C& c) { return c.yaw == YawChannel::kSideslip; }, "yaw: sideslip"));
+    v.block(block("turn_rate", &C::turn_rate, "gains of the turn-rate yaw channel")
+                .when([](const C& c) { return c.yaw == YawChannel::kTurnRate; }, "yaw: turn_rate"));
+    v.block(block("integral", &C::integral, "integral action in depth and across the track").optional());
+    v.block(block("glide_path", &C::glide_path, "glide-path scheduling and the sink-rate governor").optional());
+    v.block(block("current_observer", &C::current_observer, "the current observer").optional());
+    v.block(block("regularisation", "errors", &C::errors, "the e_psi regularisation of Sec. 4.1").optional());
+    v.not_a_parameter(not_a_parameter("limits", &C::limits, "the vehicle's actuator limits, from the run's file"));
+    v.rule(
+        "integral.depth", "integral.depth < gains.k1 * gains.k_z (the depth error dynamics are Hurwitz only then)",
+        [](const C& c) { return c.integral.depth < c.gains.k1 * c.gains.k_z; },
+        [](const C& c) {
+          return "expected a depth integral gain below k1 * k_z = " + shortest_decimal(c.gains.k1 * c.gains.k_z) +
+                 " (the depth error dynamics are Hurwitz only then), got " + shortest_decimal(c.integral.depth);
+        });
+    v.rule(
+        "integral.cross_track", "integral.cross_track = 0 unless yaw: turn_rate",
+        [](const C& c) { return !(c.integral.cross_track > 0.0) || c.yaw == YawChannel::kTurnRate; },
+        [](const C&) {
+          return std::string("expected cross_track: 0 unless yaw: turn_rate (it acts through that channel)");
+        });
+    v.rule(
+        "current_observer.time_constant", "current_observer.time_constant = 0 unless yaw: turn_rate",
+        [](const C& c) { return !c.current_observer.active() || c.yaw == YawChannel::kTurnRate; },
+        [](const C&) {
+          return std::string("expected time_constant: 0 unless yaw: turn_rate (the observer steers that channel)");
+        });
+  }
+
+ private:
+  static constexpr double kHalfPi = 1.57079632679489661923;
+};
+
+/// Throws std::invalid_argument naming the first setting outside its range (ParamSchema above)
+/// or the first rule broken, and on invalid actuator limits.
 void validate(const BacksteppingConfig& config);
 
 class BacksteppingController final : public Controller {

@@ -6,7 +6,7 @@
 //     proposed:
 //       type: backstepping          # backstepping | pid
 //       law: full                   # full | simplified (Eq. 19)
-//       yaw: sideslip               # sideslip | faithful
+//       yaw: sideslip               # sideslip | turn_rate | faithful
 //       c: 0.3490658503988659       # pi/9; 0 gives the baseline design
 //       gains: {k_z: 1, k_psi: 1, k_xi: 1, k1: 10, k2: 1, k3: 2}
 //       sideslip: {k_psi: 0.15, k_r: 0.5, k_v: 0.5, tau_r: 1, tau_v: 1, v_min: 0.01}
@@ -18,8 +18,10 @@
 //       depth: {kp: 1, ki: 0, kd: 10}
 //       regularisation: {eps0: 0.05, l: 0.15}
 //
-// Every key is required except `sideslip` (needed only with yaw: sideslip) and
-// `regularisation` (defaults eps0 = 0.05 m, l = 0.15 m, Sec. 4.1).
+// Each key is read, checked and documented as the ParamSchema of BacksteppingConfig or
+// PidConfig declares it (docs/parameters.md lists every key with its unit, range, default and
+// whether a preset must give it): `sideslip` only with yaw: sideslip and `turn_rate` only with
+// yaw: turn_rate; `integral`, `glide_path`, `current_observer` and `regularisation` optional.
 //
 // Besides backstepping and pid, `type` may name a type a program registered with
 // register_controller_type() before it read the file (docs/extending.md).

@@ -16,22 +16,54 @@
 #include "glidetrack/actuators/actuators.h"
 #include "glidetrack/control/controller.h"
 #include "glidetrack/control/tracking_errors.h"
+#include "glidetrack/io/param_schema.h"
 
 namespace glidetrack {
 
+/// Gains of one loop; the units are those of the loop's input per its error (PidConfig).
 struct PidGains {
-  double kp = 0.0, ki = 0.0, kd = 0.0;  ///< all >= 0; units: input unit per error unit (per s, times s)
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+};
+
+template <>
+struct ParamSchema<PidGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = PidGains;
+    v.field(number("kp", &G::kp, "input/error", non_negative(), "proportional gain"));
+    v.field(number("ki", &G::ki, "input/(error s)", non_negative(), "integral gain"));
+    v.field(number("kd", &G::kd, "input s/error", non_negative(), "derivative gain, on the measured error"));
+  }
 };
 
 struct PidConfig {
   std::string name = "pid";
-  PidGains yaw{1.0, 0.001, 1.0};   ///< e_psi [rad] -> delta [rad]
-  PidGains pitch{1.0, 0.0, 2.0};   ///< e_theta [rad] -> rp1 [m]
-  PidGains depth{1.0, 0.0, 10.0};  ///< e_z [m] -> m0 [kg]
-  ErrorSettings errors;            ///< e_psi regularisation (c is unused by the law)
+  PidGains yaw{1.0, 0.001, 1.0};
+  PidGains pitch{1.0, 0.0, 2.0};
+  PidGains depth{1.0, 0.0, 10.0};
+  ErrorSettings errors;  ///< e_psi regularisation (c is unused by the law)
   ActuatorLimits limits = ActuatorLimits::paper();
 };
 
+/// A pid preset of config/controllers/*.yaml, in reading order.
+template <>
+struct ParamSchema<PidConfig> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using C = PidConfig;
+    v.not_a_parameter(not_a_parameter("name", &C::name, "the preset's key in its file"));
+    v.block(block("yaw", &C::yaw, "the loop e_psi [rad] -> delta [rad]"));
+    v.block(block("pitch", &C::pitch, "the loop e_theta [rad] -> rp1 [m]"));
+    v.block(block("depth", &C::depth, "the loop e_z [m] -> m0 [kg]"));
+    v.block(block("regularisation", "errors", &C::errors, "the e_psi regularisation of Sec. 4.1").optional());
+    v.not_a_parameter(not_a_parameter("limits", &C::limits, "the vehicle's actuator limits, from the run's file"));
+  }
+};
+
+/// Throws std::invalid_argument naming the first setting outside its range (ParamSchema above),
+/// and on invalid actuator limits.
 void validate(const PidConfig& config);
 
 /// One loop: state of the integrator and the previous error.

@@ -12,16 +12,39 @@
 
 #include <cmath>
 
+#include "glidetrack/io/param_schema.h"
 #include "glidetrack/util/dual.h"
 
 namespace glidetrack {
 
-/// Settings of the error functions.
+/// Settings of the error functions (units and ranges: ParamSchema below).
 struct ErrorSettings {
-  double c = 3.14159265358979323846 / 9.0;  ///< weight of the planar error in xi (Eq. 8), 0 <= c < pi/2
-  double eps0 = 0.05;    ///< e_rho below which e_psi is regularised [m] (Sec. 4.1)
-  double l = 0.15;       ///< lateral offset of the two auxiliary points [m] (Sec. 4.1)
+  double c = 3.14159265358979323846 / 9.0;  ///< weight of the planar error in xi (Eq. 8) [rad]
+  double eps0 = 0.05;                       ///< e_rho below which e_psi is regularised (Sec. 4.1) [m]
+  double l = 0.15;                          ///< lateral offset of the two auxiliary points (Sec. 4.1) [m]
   bool regularise = true;
+};
+
+/// The `regularisation` map of a controller preset. c is the backstepping law's setting
+/// (ParamSchema<BacksteppingConfig>); the PID law does not weigh xi.
+template <>
+struct ParamSchema<ErrorSettings> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using E = ErrorSettings;
+    v.field(number("eps0", &E::eps0, "m", positive(), "Sec. 4.1: e_rho below which e_psi is regularised"));
+    v.field(number("l", &E::l, "m", positive(),
+                   "Sec. 4.1: lateral offset of the two auxiliary points that regularise e_psi; above eps0"));
+    v.not_a_parameter(not_a_parameter("c", &E::c, "the backstepping preset's key `c` (Eq. 8)"));
+    v.not_a_parameter(not_a_parameter("regularise", &E::regularise, "always on in a run; tests turn it off"));
+    // For e_rho < l the two auxiliary directions stay on either side of psi (Sec. 4.1).
+    v.rule(
+        "l", "l > eps0", [](const E& e) { return e.l > e.eps0; },
+        [](const E& e) {
+          return "expected l > eps0 = " + shortest_decimal(e.eps0) + " m, got " + shortest_decimal(e.l);
+        });
+  }
 };
 
 /// Errors of Eq. (6) and their cylindrical form; angles in rad, lengths in m.
