@@ -9,24 +9,7 @@
 
 namespace glidetrack {
 
-namespace {
-
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
-
-}  // namespace
-
-std::string check(const EstimatorParams& p) {
-  if (std::string m = check(p.kf); !m.empty()) return "kalman_filter: " + m;
-  if (std::string m = check(p.observer); !m.empty()) return "observer: " + m;
-  if (std::string m = check(p.ekf); !m.empty()) return "model_ekf: " + m;
-  if (!non_negative(p.tag_timeout)) return "expected tag_timeout >= 0";
-  if (!positive(p.imu_timeout)) return "expected imu_timeout > 0";
-  if (!positive(p.depth_timeout)) return "expected depth_timeout > 0";
-  if (!non_negative(p.yaw_offset_time_constant)) return "expected yaw_offset_time_constant >= 0";
-  if (!positive(p.max_dt)) return "expected max_dt > 0";
-  return {};
-}
+std::string check(const EstimatorParams& p) { return check_params(p); }
 
 namespace {
 const EstimatorParams& checked(const EstimatorParams& p) {

@@ -11,43 +11,7 @@
 
 namespace glidetrack {
 
-namespace {
-
-bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-
-}  // namespace
-
-std::string check(const ModelEkfParams& p) {
-  const std::pair<const char*, double> q[] = {{"q_position", p.q_position}, {"q_attitude", p.q_attitude},
-                                              {"q_velocity", p.q_velocity}, {"q_rate", p.q_rate},
-                                              {"q_current", p.q_current},   {"q_yaw_bias", p.q_yaw_bias},
-                                              {"q_parameter_share", p.q_parameter_share}};
-  for (const auto& [name, v] : q)
-    if (!non_negative(v)) return std::string("expected ") + name + " >= 0";
-  const std::pair<const char*, double> s[] = {
-      {"imu_roll_pitch_sigma", p.imu_roll_pitch_sigma},
-      {"imu_yaw_sigma", p.imu_yaw_sigma},
-      {"gyro_sigma", p.gyro_sigma},
-      {"depth_sigma", p.depth_sigma},
-      {"tag_position_sigma0", p.tag_position_sigma0},
-      {"tag_yaw_sigma0", p.tag_yaw_sigma0},
-      {"tag_gate", p.tag_gate},
-      {"initial_position_sigma", p.initial_position_sigma},
-      {"initial_attitude_sigma", p.initial_attitude_sigma},
-      {"initial_velocity_sigma", p.initial_velocity_sigma},
-      {"initial_rate_sigma", p.initial_rate_sigma},
-      {"initial_current_sigma", p.initial_current_sigma},
-      {"initial_yaw_bias_sigma", p.initial_yaw_bias_sigma},
-      {"initial_parameter_share", p.initial_parameter_share},
-      {"max_speed", p.max_speed}};
-  for (const auto& [name, v] : s)
-    if (!positive(v)) return std::string("expected ") + name + " > 0";
-  if (!non_negative(p.tag_position_sigma_per_m)) return "expected tag_position_sigma_per_m >= 0";
-  if (!non_negative(p.tag_yaw_sigma_per_m)) return "expected tag_yaw_sigma_per_m >= 0";
-  if (p.substeps < 1 || p.substeps > 100) return "expected substeps in [1, 100]";
-  return {};
-}
+std::string check(const ModelEkfParams& p) { return check_params(p); }
 
 namespace {
 const ModelEkfParams& checked(const ModelEkfParams& p) {

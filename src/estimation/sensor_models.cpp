@@ -12,29 +12,6 @@ namespace glidetrack {
 
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
-constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
-
-// "expected <field> <condition>, got <value>" or empty.
-std::string need(bool ok, const char* field, const char* condition, double value) {
-  if (ok) return {};
-  return std::string("expected ") + field + " " + condition + ", got " + num(value);
-}
-
-std::string need_non_negative(const char* field, double v) { return need(std::isfinite(v) && v >= 0.0, field, ">= 0", v); }
-std::string need_positive(const char* field, double v) { return need(std::isfinite(v) && v > 0.0, field, "> 0", v); }
-std::string need_latency(const char* field, double v) {
-  return need(std::isfinite(v) && v >= 0.0 && v <= kMaxSensorLatency, field, "in [0, 1] s", v);
-}
-
 // Optical frame (x right, y down, z forward) in the mount frame (x forward, y right, z down).
 Eigen::Matrix3d mount_to_optical() {
   Eigen::Matrix3d R;
@@ -69,68 +46,12 @@ SensorConfig SensorConfig::noise_free() const {
   return c;
 }
 
-std::string check(const CameraParams& p) {
-  std::string m;
-  if (!(m = need_positive("rate", p.rate)).empty()) return m;
-  if (!(m = need_latency("latency", p.latency)).empty()) return m;
-  const PinholeIntrinsics& k = p.intrinsics;
-  if (!(m = need_positive("intrinsics.fx", k.fx)).empty()) return m;
-  if (!(m = need_positive("intrinsics.fy", k.fy)).empty()) return m;
-  if (!(m = need(k.width >= 1, "intrinsics.width", ">= 1 px", k.width)).empty()) return m;
-  if (!(m = need(k.height >= 1, "intrinsics.height", ">= 1 px", k.height)).empty()) return m;
-  if (!(m = need(std::isfinite(k.cx) && k.cx >= 0.0 && k.cx <= k.width, "intrinsics.cx", "in [0, width]", k.cx)).empty())
-    return m;
-  if (!(m = need(std::isfinite(k.cy) && k.cy >= 0.0 && k.cy <= k.height, "intrinsics.cy", "in [0, height]", k.cy)).empty())
-    return m;
-  // A pinhole's field of view is below 180 deg by construction; a vanishing one sees nothing.
-  const double hfov = k.horizontal_fov(), vfov = k.vertical_fov();
-  if (!(hfov > 1e-6 && hfov < kPi)) return "expected a horizontal field of view in (0, 180) deg, got " + num(hfov * 180.0 / kPi) + " deg";
-  if (!(vfov > 1e-6 && vfov < kPi)) return "expected a vertical field of view in (0, 180) deg, got " + num(vfov * 180.0 / kPi) + " deg";
-  if (!finite3(p.p_BC)) return "expected a finite mount offset_B";
-  if (!finite3(p.rpy_BC)) return "expected finite mount rpy";
-  if (!(m = need_non_negative("min_range", p.min_range)).empty()) return m;
-  if (!(m = need(std::isfinite(p.max_range) && p.max_range > p.min_range, "max_range", "> min_range", p.max_range)).empty())
-    return m;
-  if (!(m = need(std::isfinite(p.max_view_angle) && p.max_view_angle > 0.0 && p.max_view_angle < kHalfPi,
-                 "max_view_angle", "in (0, pi/2) rad", p.max_view_angle)).empty())
-    return m;
-  if (!(m = need(std::isfinite(p.dropout_probability) && p.dropout_probability >= 0.0 && p.dropout_probability < 1.0,
-                 "dropout_probability", "in [0, 1)", p.dropout_probability)).empty())
-    return m;
-  if (!(m = need_non_negative("noise.position_sigma0", p.position_sigma0)).empty()) return m;
-  if (!(m = need_non_negative("noise.position_sigma_per_m", p.position_sigma_per_m)).empty()) return m;
-  if (!(m = need_non_negative("noise.yaw_sigma0", p.yaw_sigma0)).empty()) return m;
-  if (!(m = need_non_negative("noise.yaw_sigma_per_m", p.yaw_sigma_per_m)).empty()) return m;
-  if (!finite3(p.position_bias)) return "expected a finite bias.position";
-  if (!std::isfinite(p.yaw_bias)) return "expected a finite bias.yaw";
-  return {};
-}
-
-std::string check(const ImuParams& p) {
-  std::string m;
-  if (!(m = need_positive("rate", p.rate)).empty()) return m;
-  if (!(m = need_latency("latency", p.latency)).empty()) return m;
-  if (!(m = need_non_negative("noise.roll_pitch_sigma", p.roll_pitch_sigma)).empty()) return m;
-  if (!(m = need_non_negative("noise.yaw_sigma", p.yaw_sigma)).empty()) return m;
-  if (!(m = need_non_negative("noise.gyro_sigma", p.gyro_sigma)).empty()) return m;
-  if (!finite3(p.euler_bias)) return "expected a finite bias.euler";
-  if (!finite3(p.gyro_bias)) return "expected a finite bias.gyro";
-  return {};
-}
-
-std::string check(const PressureParams& p) {
-  std::string m;
-  if (!(m = need_positive("rate", p.rate)).empty()) return m;
-  if (!(m = need_latency("latency", p.latency)).empty()) return m;
-  if (!(m = need_non_negative("noise.depth_sigma", p.depth_sigma)).empty()) return m;
-  if (!std::isfinite(p.depth_bias)) return "expected a finite bias.depth";
-  return {};
-}
+std::string check(const CameraParams& p) { return check_params(p); }
+std::string check(const ImuParams& p) { return check_params(p); }
+std::string check(const PressureParams& p) { return check_params(p); }
 
 void validate(const SensorConfig& c) {
-  if (std::string m = check(c.camera); !m.empty()) throw std::invalid_argument("camera: " + m);
-  if (std::string m = check(c.imu); !m.empty()) throw std::invalid_argument("imu: " + m);
-  if (std::string m = check(c.pressure); !m.empty()) throw std::invalid_argument("pressure: " + m);
+  if (const std::string problem = check_params(c); !problem.empty()) throw std::invalid_argument("sensors: " + problem);
 }
 
 CameraPose camera_pose(const CameraParams& p, const Vector12& x) {

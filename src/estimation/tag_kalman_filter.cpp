@@ -3,25 +3,11 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "glidetrack/model/kinematics.h"
 
 namespace glidetrack {
-
-namespace {
-
-std::string need(bool ok, const char* field, const char* condition, double v) {
-  if (ok) return {};
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "expected %s %s, got %g", field, condition, v);
-  return buf;
-}
-bool pos(double v) { return std::isfinite(v) && v > 0.0; }
-bool nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
-
-}  // namespace
 
 Vector8 TagKalmanParams::q_diagonal() const {
   Vector8 q;
@@ -29,20 +15,7 @@ Vector8 TagKalmanParams::q_diagonal() const {
   return q;
 }
 
-std::string check(const TagKalmanParams& p) {
-  std::string m;
-  if (!(m = need(pos(p.initial_variance), "initial_variance", "> 0", p.initial_variance)).empty()) return m;
-  if (!(m = need(pos(p.q_period), "process_noise.period", "> 0", p.q_period)).empty()) return m;
-  if (!(m = need(nonneg(p.q_position), "process_noise.position", ">= 0", p.q_position)).empty()) return m;
-  if (!(m = need(nonneg(p.q_yaw), "process_noise.yaw", ">= 0", p.q_yaw)).empty()) return m;
-  if (!(m = need(nonneg(p.q_velocity), "process_noise.velocity", ">= 0", p.q_velocity)).empty()) return m;
-  if (!(m = need(nonneg(p.q_yaw_rate), "process_noise.yaw_rate", ">= 0", p.q_yaw_rate)).empty()) return m;
-  if (!(m = need(pos(p.r_tag_position), "measurement_variance.tag_position", "> 0", p.r_tag_position)).empty()) return m;
-  if (!(m = need(pos(p.r_tag_yaw), "measurement_variance.tag_yaw", "> 0", p.r_tag_yaw)).empty()) return m;
-  if (!(m = need(pos(p.r_depth), "measurement_variance.depth", "> 0", p.r_depth)).empty()) return m;
-  if (!(m = need(pos(p.tag_gate), "tag_gate", "> 0", p.tag_gate)).empty()) return m;
-  return {};
-}
+std::string check(const TagKalmanParams& p) { return check_params(p); }
 
 TagKalmanFilter::TagKalmanFilter(const TagKalmanParams& params) : params_(params) {
   if (std::string m = check(params_); !m.empty()) throw std::invalid_argument("Kalman filter: " + m);

@@ -9,12 +9,7 @@
 
 namespace glidetrack {
 
-std::string check(const VelocityObserverParams& p) {
-  if (!p.K1.allFinite()) return "expected a finite K1";
-  if (!p.K2.allFinite()) return "expected a finite K2";
-  if (!(std::isfinite(p.max_speed) && p.max_speed > 0.0)) return "expected max_speed > 0";
-  return {};
-}
+std::string check(const VelocityObserverParams& p) { return check_params(p); }
 
 VelocityObserver::VelocityObserver(const GliderModel& model, const VelocityObserverParams& params)
     : model_(model), params_(params) {

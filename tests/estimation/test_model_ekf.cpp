@@ -275,7 +275,7 @@ TEST(EstimatorConfigFile, EkfFileRejectsBadValuesAndKeysOfTheOtherPipeline) {
   };
   EXPECT_EQ(key_of("gyro: 0.005", "gyro: 0"), "model_ekf.measurement_sigma.gyro");
   EXPECT_EQ(key_of("rate: 1.0e-5", "rate: -1"), "model_ekf.process_noise.rate");
-  EXPECT_EQ(key_of("substeps: 2", "substeps: 0"), "model_ekf");
+  EXPECT_EQ(key_of("substeps: 2", "substeps: 0"), "model_ekf.substeps");
   EXPECT_EQ(key_of("type: model_ekf", "type: kalman"), "type");
   EXPECT_EQ(key_of("modes:", "observer: {K1: [1, 1, 1], K2: [1, 1, 1], max_speed: 1}\nmodes:"), "observer");
 }

@@ -408,7 +408,7 @@ TEST(SensorConfigFile, RejectsACameraThatCanSeeNothing) {
   EXPECT_EQ(config_error_key(edited("width: 640", "width: 0")), "camera.intrinsics.width");
   EXPECT_EQ(config_error_key(edited("cx: 322.16", "cx: 700")), "camera.intrinsics.cx");
   // A focal length so long that the field of view vanishes
-  EXPECT_EQ(config_error_key(edited("fx: 608.14", "fx: 1.0e12")), "camera");
+  EXPECT_EQ(config_error_key(edited("fx: 608.14", "fx: 1.0e12")), "camera.intrinsics");
   EXPECT_EQ(config_error_key(edited("dropout_probability: 0.1", "dropout_probability: 1.0")),
             "camera.dropout_probability");
 }

@@ -38,6 +38,7 @@
 #include "glidetrack/estimation/model_ekf.h"
 #include "glidetrack/estimation/tag_kalman_filter.h"
 #include "glidetrack/estimation/velocity_observer.h"
+#include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/model/state.h"
 
@@ -51,19 +52,49 @@ class ConfigNode;
 ///  - kModelEkf: one extended Kalman filter on the Eq. (2) model (model_ekf.h), recommended.
 enum class EstimatorKind { kPaper, kModelEkf };
 
+/// Settings of the estimator; each one's key, unit, range and meaning: ParamSchema below.
 struct EstimatorParams {
   EstimatorKind kind = EstimatorKind::kPaper;
   TagKalmanParams kf;               ///< kPaper
   VelocityObserverParams observer;  ///< kPaper
   ModelEkfParams ekf;               ///< kModelEkf
-  double tag_timeout = 1.0;               ///< [s] without an accepted fix before dead reckoning, >= 0
-  double imu_timeout = 0.5;               ///< [s], > 0
-  double depth_timeout = 0.5;             ///< [s], > 0
-  double yaw_offset_time_constant = 5.0;  ///< [s], >= 0 (0: take the latest offset)
-  double max_dt = 0.5;                    ///< longest step propagated at once [s], > 0
+  double tag_timeout = 1.0;
+  double imu_timeout = 0.5;
+  double depth_timeout = 0.5;
+  double yaw_offset_time_constant = 5.0;
+  double max_dt = 0.5;
 };
 
-/// Empty string if valid, else the first problem.
+/// An estimator file (config/sensors/estimator.yaml, estimator_ekf.yaml).
+template <>
+struct ParamSchema<EstimatorParams> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using P = EstimatorParams;
+    v.choice(choice("type", "kind", &P::kind,
+                    {{"paper", EstimatorKind::kPaper}, {"model_ekf", EstimatorKind::kModelEkf}},
+                    "paper: the tag Kalman filter and velocity observer of Sec. 5.3; model_ekf: the EKF on Eq. (2)")
+                 .optional());
+    v.block(block("kalman_filter", "kf", &P::kf, "the 8-state tag and depth Kalman filter of Sec. 5.3")
+                .when([](const P& p) { return p.kind == EstimatorKind::kPaper; }, "type: paper"));
+    v.block(block("observer", &P::observer, "the depth-driven velocity observer of Sec. 5.3")
+                .when([](const P& p) { return p.kind == EstimatorKind::kPaper; }, "type: paper"));
+    v.block(block("model_ekf", "ekf", &P::ekf, "the extended Kalman filter on the Eq. (2) model")
+                .when([](const P& p) { return p.kind == EstimatorKind::kModelEkf; }, "type: model_ekf"));
+    v.field(number("modes.tag_timeout", "tag_timeout", &P::tag_timeout, "s", non_negative(),
+                   "time without an accepted tag fix before dead reckoning"));
+    v.field(number("modes.imu_timeout", "imu_timeout", &P::imu_timeout, "s", positive(),
+                   "time without an IMU sample before roll, pitch and rates are stale"));
+    v.field(number("modes.depth_timeout", "depth_timeout", &P::depth_timeout, "s", positive(),
+                   "time without a depth before it is stale"));
+    v.field(number("modes.yaw_offset_time_constant", "yaw_offset_time_constant", &P::yaw_offset_time_constant, "s",
+                   non_negative(), "low-pass of the IMU yaw offset psi_kf - psi_imu; 0: the latest (paper pipeline)"));
+    v.field(number("modes.max_dt", "max_dt", &P::max_dt, "s", positive(), "longest step propagated at once"));
+  }
+};
+
+/// Empty string if valid, else the first problem ("key: expected ..., got ...").
 std::string check(const EstimatorParams& p);
 
 /// Reads an estimator file (format: config/sensors/estimator.yaml); ConfigError on any problem.

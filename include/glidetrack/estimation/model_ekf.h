@@ -33,6 +33,7 @@
 #include <string>
 
 #include "glidetrack/estimation/measurements.h"
+#include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
 
 namespace glidetrack {
@@ -52,40 +53,93 @@ enum EkfIndex : int {
   kEkfGravityMomentOffset = 18,  ///< offset of m_w r_w3 [kg m]
 };
 
+/// Settings of the filter; each one's key, unit, range and meaning: ParamSchema below.
 struct ModelEkfParams {
-  // Process noise, continuous-time spectral densities (variance per second), all >= 0.
-  double q_position = 1e-6;   ///< unmodelled motion of O [m^2/s]
-  double q_attitude = 1e-6;   ///< unmodelled attitude motion [rad^2/s]
-  double q_velocity = 1e-7;   ///< model error in v_dot [(m/s^2)^2 s]
-  double q_rate = 1e-5;       ///< model error in w_dot [(rad/s^2)^2 s]
-  double q_current = 1e-7;    ///< drift of the current [(m/s)^2/s]
-  double q_yaw_bias = 1e-7;   ///< drift of the IMU heading offset [rad^2/s]
-  /// Drift of each model offset, as a share of the nominal coefficient per sqrt(s), >= 0.
+  // Process noise: continuous-time spectral densities (variance per second).
+  double q_position = 1e-6;
+  double q_attitude = 1e-6;
+  double q_velocity = 1e-7;
+  double q_rate = 1e-5;
+  double q_current = 1e-7;
+  double q_yaw_bias = 1e-7;
   double q_parameter_share = 1e-3;
-  // Measurement noise, standard deviations, > 0.
-  double imu_roll_pitch_sigma = 0.0087266462599716;  ///< 0.5 deg [rad]
-  double imu_yaw_sigma = 0.0174532925199433;         ///< 1 deg [rad]
-  double gyro_sigma = 0.005;             ///< [rad/s]
-  double depth_sigma = 0.002;            ///< [m]
-  double tag_position_sigma0 = 0.01;     ///< [m]
-  double tag_position_sigma_per_m = 0.015;  ///< [m/m]
-  double tag_yaw_sigma0 = 0.0174532925199433;        ///< 1 deg [rad]
-  double tag_yaw_sigma_per_m = 0.0174532925199433;   ///< 1 deg per m [rad/m]
-  double tag_gate = 18.47;               ///< NIS limit of one fix (chi-square, 4 dof, 99.9 %), > 0
-  // Initial standard deviations, > 0.
-  double initial_position_sigma = 0.05;  ///< [m]
-  double initial_attitude_sigma = 0.05;  ///< [rad]
-  double initial_velocity_sigma = 0.02;  ///< [m/s]
-  double initial_rate_sigma = 0.01;      ///< [rad/s]
-  double initial_current_sigma = 0.005;  ///< [m/s]
-  double initial_yaw_bias_sigma = 0.1;   ///< [rad]
-  /// Initial uncertainty of each model offset, as a share of the nominal coefficient, > 0.
+  // Measurement noise: standard deviations.
+  double imu_roll_pitch_sigma = 0.0087266462599716;  // 0.5 deg
+  double imu_yaw_sigma = 0.0174532925199433;         // 1 deg
+  double gyro_sigma = 0.005;
+  double depth_sigma = 0.002;
+  double tag_position_sigma0 = 0.01;
+  double tag_position_sigma_per_m = 0.015;
+  double tag_yaw_sigma0 = 0.0174532925199433;       // 1 deg
+  double tag_yaw_sigma_per_m = 0.0174532925199433;  // 1 deg per m
+  double tag_gate = 18.47;
+  // Initial standard deviations.
+  double initial_position_sigma = 0.05;
+  double initial_attitude_sigma = 0.05;
+  double initial_velocity_sigma = 0.02;
+  double initial_rate_sigma = 0.01;
+  double initial_current_sigma = 0.005;
+  double initial_yaw_bias_sigma = 0.1;
   double initial_parameter_share = 0.2;
-  int substeps = 2;                      ///< RK4 substeps per prediction, >= 1
-  double max_speed = 1.0;                ///< guard on |v_B| [m/s], > 0
+  int substeps = 2;
+  double max_speed = 1.0;
 };
 
-/// Empty string if valid, else the first problem.
+/// The `model_ekf` map of an estimator file (config/sensors/estimator_ekf.yaml).
+template <>
+struct ParamSchema<ModelEkfParams> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using P = ModelEkfParams;
+    v.field(number("process_noise.position", "q_position", &P::q_position, "m^2/s", non_negative(),
+                   "unmodelled motion of O"));
+    v.field(number("process_noise.attitude", "q_attitude", &P::q_attitude, "rad^2/s", non_negative(),
+                   "unmodelled attitude motion"));
+    v.field(number("process_noise.velocity", "q_velocity", &P::q_velocity, "(m/s^2)^2 s", non_negative(),
+                   "model error in v_dot"));
+    v.field(
+        number("process_noise.rate", "q_rate", &P::q_rate, "(rad/s^2)^2 s", non_negative(), "model error in w_dot"));
+    v.field(number("process_noise.current", "q_current", &P::q_current, "(m/s)^2/s", non_negative(),
+                   "drift of the water current"));
+    v.field(number("process_noise.yaw_bias", "q_yaw_bias", &P::q_yaw_bias, "rad^2/s", non_negative(),
+                   "drift of the IMU heading offset"));
+    v.field(number("process_noise.parameter_share", "q_parameter_share", &P::q_parameter_share, "1/sqrt(s)",
+                   non_negative(), "drift of each model offset, as a share of its nominal coefficient"));
+    v.field(number("measurement_sigma.imu_roll_pitch", "imu_roll_pitch_sigma", &P::imu_roll_pitch_sigma, "rad",
+                   positive(), "IMU roll and pitch"));
+    v.field(number("measurement_sigma.imu_yaw", "imu_yaw_sigma", &P::imu_yaw_sigma, "rad", positive(), "IMU yaw"));
+    v.field(number("measurement_sigma.gyro", "gyro_sigma", &P::gyro_sigma, "rad/s", positive(), "gyro rates"));
+    v.field(number("measurement_sigma.depth", "depth_sigma", &P::depth_sigma, "m", positive(), "pressure depth"));
+    v.field(number("measurement_sigma.tag_position0", "tag_position_sigma0", &P::tag_position_sigma0, "m", positive(),
+                   "a tag fix's position at range 0: sigma(d) = tag_position0 + tag_position_per_m d"));
+    v.field(number("measurement_sigma.tag_position_per_m", "tag_position_sigma_per_m", &P::tag_position_sigma_per_m,
+                   "m/m", non_negative(), "growth of a tag fix's position sigma with range"));
+    v.field(number("measurement_sigma.tag_yaw0", "tag_yaw_sigma0", &P::tag_yaw_sigma0, "rad", positive(),
+                   "a tag fix's yaw at range 0"));
+    v.field(number("measurement_sigma.tag_yaw_per_m", "tag_yaw_sigma_per_m", &P::tag_yaw_sigma_per_m, "rad/m",
+                   non_negative(), "growth of a tag fix's yaw sigma with range"));
+    v.field(number("initial_sigma.position", "initial_position_sigma", &P::initial_position_sigma, "m", positive(),
+                   "initial standard deviation of p_I"));
+    v.field(number("initial_sigma.attitude", "initial_attitude_sigma", &P::initial_attitude_sigma, "rad", positive(),
+                   "of the Euler angles"));
+    v.field(number("initial_sigma.velocity", "initial_velocity_sigma", &P::initial_velocity_sigma, "m/s", positive(),
+                   "of v_B"));
+    v.field(number("initial_sigma.rate", "initial_rate_sigma", &P::initial_rate_sigma, "rad/s", positive(), "of w_B"));
+    v.field(number("initial_sigma.current", "initial_current_sigma", &P::initial_current_sigma, "m/s", positive(),
+                   "of the horizontal current"));
+    v.field(number("initial_sigma.yaw_bias", "initial_yaw_bias_sigma", &P::initial_yaw_bias_sigma, "rad", positive(),
+                   "of the IMU heading offset"));
+    v.field(number("initial_sigma.parameter_share", "initial_parameter_share", &P::initial_parameter_share, "1",
+                   positive(), "of each model offset, as a share of its nominal coefficient"));
+    v.field(
+        number("tag_gate", &P::tag_gate, "1", positive(), "NIS limit of one fix (18.47: chi-square, 4 dof, 99.9 %)"));
+    v.field(integer("substeps", &P::substeps, "1", in_closed(1.0, 100.0), "RK4 substeps per prediction"));
+    v.field(number("max_speed", &P::max_speed, "m/s", positive(), "guard on |v_B|"));
+  }
+};
+
+/// Empty string if valid, else the first problem ("key: expected ..., got ...").
 std::string check(const ModelEkfParams& p);
 
 class ModelEkf {

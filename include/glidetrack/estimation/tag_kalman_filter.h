@@ -19,6 +19,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "glidetrack/io/param_schema.h"
+
 namespace glidetrack {
 
 using Vector8 = Eigen::Matrix<double, 8, 1>;
@@ -27,24 +29,49 @@ using Matrix8 = Eigen::Matrix<double, 8, 8>;
 /// Index of each filter state.
 enum TagKfIndex : int { kKfX = 0, kKfY, kKfZ, kKfPsi, kKfXDot, kKfYDot, kKfZDot, kKfPsiDot };
 
+/// Settings of the filter; each one's key, unit, range and meaning: ParamSchema below.
 struct TagKalmanParams {
-  double initial_variance = 0.5;       ///< P0 = initial_variance * I [m^2, rad^2, ...], > 0
-  double q_period = 0.1;               ///< period over which Q is added [s], > 0
-  double q_position = 0.25;            ///< [m^2], >= 0
-  double q_yaw = 0.05235987755982988;  ///< 3 deg as a number [rad^2], >= 0
-  double q_velocity = 0.05;            ///< [(m/s)^2], >= 0
-  double q_yaw_rate = 0.02617993877991494;  ///< 1.5 deg as a number [(rad/s)^2], >= 0
-  double r_tag_position = 0.1;         ///< tag x, y, z variance [m^2], > 0
-  double r_tag_yaw = 0.030461741978670857;  ///< (10 deg)^2 [rad^2], > 0
-  double r_depth = 0.02;               ///< [m^2], > 0
-  /// A tag fix whose normalised innovation squared y^T S^-1 y exceeds this is rejected as an
-  /// outlier (18.47: chi-square, 4 degrees of freedom, 99.9 %). > 0.
+  double initial_variance = 0.5;
+  double q_period = 0.1;
+  double q_position = 0.25;
+  double q_yaw = 0.05235987755982988;  // 3 deg as a number
+  double q_velocity = 0.05;
+  double q_yaw_rate = 0.02617993877991494;  // 1.5 deg as a number
+  double r_tag_position = 0.1;
+  double r_tag_yaw = 0.030461741978670857;  // (10 deg)^2
+  double r_depth = 0.02;
   double tag_gate = 18.47;
-
   Vector8 q_diagonal() const;
 };
 
-/// Empty string if valid, else the first problem.
+/// The `kalman_filter` map of an estimator file (config/sensors/estimator.yaml).
+template <>
+struct ParamSchema<TagKalmanParams> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using K = TagKalmanParams;
+    v.field(number("initial_variance", &K::initial_variance, "m^2, rad^2, ...", positive(), "P0 = initial_variance I"));
+    v.field(number("process_noise.period", "q_period", &K::q_period, "s", positive(),
+                   "period over which Q is added; other steps scale it by dt / period"));
+    v.field(number("process_noise.position", "q_position", &K::q_position, "m^2", non_negative(), "Q of x, y, z"));
+    v.field(number("process_noise.yaw", "q_yaw", &K::q_yaw, "rad^2", non_negative(), "Q of psi"));
+    v.field(number("process_noise.velocity", "q_velocity", &K::q_velocity, "(m/s)^2", non_negative(),
+                   "Q of x_dot, y_dot, z_dot"));
+    v.field(
+        number("process_noise.yaw_rate", "q_yaw_rate", &K::q_yaw_rate, "(rad/s)^2", non_negative(), "Q of psi_dot"));
+    v.field(number("measurement_variance.tag_position", "r_tag_position", &K::r_tag_position, "m^2", positive(),
+                   "variance of a tag fix's x, y, z"));
+    v.field(number("measurement_variance.tag_yaw", "r_tag_yaw", &K::r_tag_yaw, "rad^2", positive(),
+                   "variance of a tag fix's yaw"));
+    v.field(number("measurement_variance.depth", "r_depth", &K::r_depth, "m^2", positive(),
+                   "variance of the pressure depth"));
+    v.field(number("tag_gate", &K::tag_gate, "1", positive(),
+                   "a fix whose NIS y^T S^-1 y exceeds this is an outlier (18.47: chi-square, 4 dof, 99.9 %)"));
+  }
+};
+
+/// Empty string if valid, else the first problem ("key: expected ..., got ...").
 std::string check(const TagKalmanParams& p);
 
 class TagKalmanFilter {

@@ -17,19 +17,36 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
 
 namespace glidetrack {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
+/// Settings of the observer; each one's key, unit, range and meaning: ParamSchema below.
 struct VelocityObserverParams {
-  Eigen::Vector3d K1{1.0, 1.0, 1.0};  ///< diagonal of K1 [1/s^2], finite
-  Eigen::Vector3d K2{0.5, 0.5, 0.5};  ///< diagonal of K2 [1/s], finite; only K2[2] acts
-  double max_speed = 1.0;             ///< limit on |v_hat| [m/s], > 0 (the glider moves at < 0.2 m/s)
+  Eigen::Vector3d K1{1.0, 1.0, 1.0};
+  Eigen::Vector3d K2{0.5, 0.5, 0.5};
+  double max_speed = 1.0;
 };
 
-/// Empty string if valid, else the first problem.
+/// The `observer` map of an estimator file (config/sensors/estimator.yaml).
+template <>
+struct ParamSchema<VelocityObserverParams> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using O = VelocityObserverParams;
+    v.field(vector3("K1", &O::K1, "1/s^2", finite(), "diagonal of K1, the depth-error gain of v_hat_dot"));
+    v.field(
+        vector3("K2", &O::K2, "1/s", finite(), "diagonal of K2, the depth-error gain of b_hat_dot; only K2[2] acts"));
+    // The glider moves at < 0.2 m/s: a larger |v_hat| is a corrupt input.
+    v.field(number("max_speed", &O::max_speed, "m/s", positive(), "limit on |v_hat|"));
+  }
+};
+
+/// Empty string if valid, else the first problem ("key: expected ..., got ...").
 std::string check(const VelocityObserverParams& p);
 
 /// What the observer reads at one step, held constant over the step.
