@@ -18,44 +18,14 @@ namespace {
 // The ratio a run that did not complete counts as: far worse than any that did.
 constexpr double kFailedRatio = 1e3;
 
-struct Named {
-  const char* path;
-  double* value;
-};
-
-std::vector<Named> backstepping_parameters(BacksteppingConfig& c) {
-  return {{"c", &c.errors.c},
-          {"gains.k_z", &c.gains.k_z},
-          {"gains.k_psi", &c.gains.k_psi},
-          {"gains.k_xi", &c.gains.k_xi},
-          {"gains.k1", &c.gains.k1},
-          {"gains.k2", &c.gains.k2},
-          {"gains.k3", &c.gains.k3},
-          {"turn_rate.k_psi", &c.turn_rate.k_psi},
-          {"turn_rate.heading_distance", &c.turn_rate.heading_distance},
-          {"turn_rate.tail_budget", &c.turn_rate.tail_budget},
-          {"turn_rate.lookahead", &c.turn_rate.lookahead},
-          {"turn_rate.tail_filter", &c.turn_rate.tail_filter},
-          {"glide_path.k_t", &c.glide_path.k_t},
-          {"glide_path.k_i", &c.glide_path.k_i},
-          {"glide_path.max_ratio", &c.glide_path.max_ratio},
-          {"glide_path.fold_margin", &c.glide_path.fold_margin},
-          {"integral.depth", &c.integral.depth},
-          {"integral.depth_max", &c.integral.depth_max},
-          {"integral.cross_track", &c.integral.cross_track},
-          {"integral.cross_max", &c.integral.cross_max}};
-}
-
-std::vector<Named> pid_parameters(PidConfig& c) {
-  return {{"yaw.kp", &c.yaw.kp},     {"yaw.ki", &c.yaw.ki},     {"yaw.kd", &c.yaw.kd},
-          {"pitch.kp", &c.pitch.kp}, {"pitch.ki", &c.pitch.ki}, {"pitch.kd", &c.pitch.kd},
-          {"depth.kp", &c.depth.kp}, {"depth.ki", &c.depth.ki}, {"depth.kd", &c.depth.kd}};
-}
-
-std::vector<Named> parameters_of(ControllerSpec& spec) {
+// The numeric settings of a preset by key path, as its type's ParamSchema declares them; those
+// of a block the preset does not read (a yaw channel's gains under another channel) are left out.
+std::vector<NumberRef> parameters_of(ControllerSpec& spec) {
   switch (spec.type) {
-    case ControllerSpec::Type::kBackstepping: return backstepping_parameters(spec.backstepping);
-    case ControllerSpec::Type::kPid: return pid_parameters(spec.pid);
+    case ControllerSpec::Type::kBackstepping:
+      return numbers_of(spec.backstepping);
+    case ControllerSpec::Type::kPid:
+      return numbers_of(spec.pid);
     default: return {};
   }
 }
@@ -149,13 +119,13 @@ TuningScore score(const TuningSpec& spec, const ControllerSpec& candidate, const
 std::vector<std::string> tunable_parameters(const ControllerSpec& spec) {
   ControllerSpec copy = spec;
   std::vector<std::string> names;
-  for (const Named& n : parameters_of(copy)) names.emplace_back(n.path);
+  for (const NumberRef& n : parameters_of(copy)) names.push_back(n.key);
   return names;
 }
 
 double& tunable_parameter(ControllerSpec& spec, const std::string& path) {
-  for (const Named& n : parameters_of(spec))
-    if (path == n.path) return *n.value;
+  for (const NumberRef& n : parameters_of(spec))
+    if (path == n.key) return *n.value;
   throw std::invalid_argument("a tunable parameter of the preset (one of: " + joined(tunable_parameters(spec)) + ")");
 }
 

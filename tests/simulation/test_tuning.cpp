@@ -2,10 +2,12 @@
 // Gain tuning on the benchmark's train split (simulation/tuning.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/simulation/tuning.h"
+#include "support/param_schema_checks.h"
 
 using namespace glidetrack;
 
@@ -96,4 +98,84 @@ TEST(Tuning, TheSwarmKeepsThePresetAsAStartAndIsTheSameOnAnyThreadCount) {
   EXPECT_DOUBLE_EQ(t.cost, t.median + t.p90 + (1.0 - t.wins));
   EXPECT_LE(t.median, t.p90);
   EXPECT_LE(t.p90, t.worst);
+}
+
+namespace {
+
+// Preset `r` of a preset file whose body is the keys of `c`.
+ControllerSpec preset_of(const std::string& type, const test::ParamYaml& y) {
+  test::ParamYaml copy = y;
+  const std::string text = "controllers:\n  r:\n    type: " + type + "\n" + copy.text(4, 4);
+  return read_controller_presets(ConfigNode::parse(text, "presets.yaml"), {"r"}, ActuatorLimits::paper()).front();
+}
+
+template <class S>
+void expect_every_number_tunable_by_its_key(const ControllerSpec& spec, const S& config, const std::string& type) {
+  // Given a preset, the real-valued settings its file reads (rows of kind number, in blocks it reads)
+  std::vector<std::string> read_keys;
+  S probe = config;
+  for (const NumberRef& n : numbers_of(probe)) read_keys.push_back(n.key);
+  // Then the tuner names exactly those
+  EXPECT_EQ(tunable_parameters(spec), read_keys);
+  for (const std::string& key : read_keys) {
+    SCOPED_TRACE(key);
+    // When one is set through the tuner to a new valid value
+    ControllerSpec tuned = spec;
+    double& value = tunable_parameter(tuned, key);
+    const double v = value > 0.0 ? value * 0.5 : value + 0.5;
+    value = v;
+    // Then the preset is the one a file with that value at that key gives, and validate()
+    // refuses it where the reader does (a rule: cross_track > 0 only with yaw: turn_rate)
+    test::ParamYaml y = test::ParamYaml::of(config);
+    y.set(key, shortest_decimal(v));
+    auto validated = [&] {
+      if (type == "pid")
+        validate(tuned.pid);
+      else
+        validate(tuned.backstepping);
+    };
+    ControllerSpec from_file;
+    try {
+      from_file = preset_of(type, y);
+    } catch (const ConfigError& e) {
+      EXPECT_THROW(validated(), std::invalid_argument) << e.what();
+      continue;
+    }
+    EXPECT_NO_THROW(validated());
+    const std::vector<ParamRow> a = type == "pid" ? param_rows(tuned.pid) : param_rows(tuned.backstepping);
+    const std::vector<ParamRow> b = type == "pid" ? param_rows(from_file.pid) : param_rows(from_file.backstepping);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].value, b[i].value) << a[i].key;
+  }
+}
+
+}  // namespace
+
+TEST(Tuning, EveryNumberOfAPresetIsTunableByItsKeyTheGovernorAndObserverIncluded) {
+  // Given a backstepping preset of each yaw channel, and a pid preset
+  for (YawChannel yaw : {YawChannel::kTurnRate, YawChannel::kSideslip, YawChannel::kFaithful}) {
+    BacksteppingConfig c;
+    c.yaw = yaw;
+    expect_every_number_tunable_by_its_key(preset_of("backstepping", test::ParamYaml::of(c)), c, "backstepping");
+  }
+  expect_every_number_tunable_by_its_key(preset_of("pid", test::ParamYaml::of(PidConfig{})), PidConfig{}, "pid");
+  // And the sink-rate governor and the current observer, once missing from the tuner, are named
+  ControllerSpec recommended = preset_of("backstepping", test::ParamYaml::of(BacksteppingConfig{}));
+  const std::vector<std::string> names = tunable_parameters(recommended);
+  for (const char* key : {"glide_path.depth_allowance", "glide_path.depth_return", "glide_path.min_depth",
+                          "current_observer.time_constant", "current_observer.max_speed"})
+    EXPECT_NE(std::find(names.begin(), names.end(), key), names.end()) << key;
+  // But a gain of a block the preset does not read is refused: it would change nothing
+  EXPECT_THROW(tunable_parameter(recommended, "sideslip.k_psi"), std::invalid_argument);
+}
+
+TEST(Tuning, ATuningFileMayTuneTheGovernor) {
+  const TuningSpec s = read_tuning(ConfigNode::parse(
+      tuning_yaml("  glide_path.depth_allowance: [0.0, 0.3]\n  current_observer.time_constant: [0, 60]\n"),
+      "tuning.yaml"));
+  Eigen::VectorXd v(2);
+  v << 0.05, 12.0;
+  const ControllerSpec tuned = tuned_preset(s, v);
+  EXPECT_EQ(tuned.backstepping.glide_path.depth_allowance, 0.05);
+  EXPECT_EQ(tuned.backstepping.current_observer.time_constant, 12.0);
 }

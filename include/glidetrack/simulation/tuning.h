@@ -42,8 +42,11 @@ struct TuningSpec {
   PsoSettings pso;
 };
 
-/// The tunable parameter names of a preset's type: for backstepping "c", "gains.k_z", ...,
-/// "turn_rate.*", "glide_path.*", "integral.*"; for pid "yaw.kp", ..., "depth.kd".
+/// The tunable parameter names of a preset: the key path of every real-valued setting its
+/// type's ParamSchema declares, in reading order, but those of a block the preset does not read
+/// (sideslip.* unless yaw: sideslip, turn_rate.* unless yaw: turn_rate). For backstepping "c",
+/// "gains.k_z", ..., "integral.*", "glide_path.*" (the sink-rate governor included),
+/// "current_observer.*", "regularisation.*"; for pid "yaw.kp", ..., "depth.kd", "regularisation.*".
 std::vector<std::string> tunable_parameters(const ControllerSpec& spec);
 /// The value a path names; std::invalid_argument if the preset's type has no such parameter.
 double& tunable_parameter(ControllerSpec& spec, const std::string& path);
