@@ -17,6 +17,7 @@
 #include <string>
 
 #include "glidetrack/io/json.h"
+#include "glidetrack/io/param_schema.h"
 
 namespace glidetrack::python {
 
@@ -37,6 +38,112 @@ Class& copyable(Class& cls) {
   using T = typename Class::type;
   cls.def("__copy__", [](const T& v) { return T(v); });
   cls.def("__deepcopy__", [](const T& v, const py::dict&) { return T(v); }, py::arg("memo"));
+  return cls;
+}
+
+namespace detail {
+
+// The docstring of a setting: its meaning, unit, range, key and default.
+inline std::string setting_doc(const ParamRow& row) {
+  std::string d = row.meaning;
+  if (!row.unit.empty() && row.unit != "1") d += " [" + row.unit + "]";
+  if (row.kind == "block") return d + ". File key `" + row.key + "`, " + row.need + ".";
+  d += row.kind == "choice" ? ". One of " + row.range : ". Range " + row.range;
+  d += ". File key `" + row.key + "`, " + row.need + ", default " + row.value + ".";
+  return d;
+}
+
+// Binds the members a schema declares as attributes of a Python class (see bind_params).
+template <class Class, class S>
+struct AttributeBinder : ParamVisitor<S> {
+  Class& cls;
+  const std::vector<ParamRow>& rows;
+
+  AttributeBinder(Class& c, const std::vector<ParamRow>& r) : cls(c), rows(r) {}
+  const ParamRow& row_of(const std::string& attribute) const {
+    for (const ParamRow& r : rows)
+      if (r.attribute == attribute) return r;
+    throw std::logic_error("no schema row for attribute " + attribute);
+  }
+  template <class F>
+  void field(const F& f) {
+    if constexpr (F::kOwnMember) cls.def_readwrite(f.info.name, f.member, setting_doc(row_of(f.info.name)).c_str());
+  }
+  template <class E>
+  void choice(const Choice<S, E>& c) {
+    cls.def_readwrite(c.info.name, c.member, setting_doc(row_of(c.info.name)).c_str());
+  }
+  template <class Sub>
+  void block(const Block<S, Sub>& b) {
+    cls.def_readwrite(b.name, b.member, setting_doc(row_of(b.name)).c_str());
+  }
+};
+
+// The value of every field of s and its blocks, by file key path.
+template <class S>
+struct ValueCollector : ParamVisitor<S> {
+  const S& obj;
+  std::string prefix;
+  py::dict& out;
+
+  ValueCollector(const S& o, std::string p, py::dict& d) : obj(o), prefix(std::move(p)), out(d) {}
+  template <class F>
+  void field(const F& f) {
+    out[py::str(join_key_path(prefix, f.info.key))] = py::cast(f.of(obj));
+  }
+  template <class E>
+  void choice(const Choice<S, E>& c) {
+    out[py::str(join_key_path(prefix, c.info.key))] = py::str(c.name_of(obj.*c.member));
+  }
+  template <class Sub>
+  void block(const Block<S, Sub>& b) {
+    ValueCollector<Sub> sub(obj.*b.member, join_key_path(prefix, b.key), out);
+    ParamSchema<Sub>::visit(sub);
+  }
+};
+
+}  // namespace detail
+
+/// Gives a settings struct S (one with a ParamSchema) its attributes, each documented with its
+/// meaning, unit, range, file key and default, as the schema declares them, and
+///   S.schema():   the schema's rows, [{key, attribute, kind, unit, range, need, default, meaning}];
+///   s.by_key():   {file key path: value} of every field (vectors as arrays, choices by name).
+/// Members the schema marks as no parameter (a preset's name, its actuator limits) are bound by
+/// the caller.
+template <class Class>
+Class& bind_params(Class& cls) {
+  using S = typename Class::type;
+  const std::vector<ParamRow> rows = param_rows<S>();
+  detail::AttributeBinder<Class, S> binder(cls, rows);
+  ParamSchema<S>::visit(binder);
+  cls.def_static(
+      "schema",
+      []() {
+        py::list out;
+        for (const ParamRow& r : param_rows<S>()) {
+          py::dict d;
+          d["key"] = r.key;
+          d["attribute"] = r.attribute;
+          d["kind"] = r.kind;
+          d["unit"] = r.unit;
+          d["range"] = r.range;
+          d["need"] = r.need;
+          d["default"] = r.value;
+          d["meaning"] = r.meaning;
+          out.append(d);
+        }
+        return out;
+      },
+      "Every setting as its schema declares it: key, attribute, kind, unit, range, need, default, meaning.");
+  cls.def(
+      "by_key",
+      [](const S& s) {
+        py::dict out;
+        detail::ValueCollector<S> c(s, "", out);
+        ParamSchema<S>::visit(c);
+        return out;
+      },
+      "{file key path: value} of every setting.");
   return cls;
 }
 

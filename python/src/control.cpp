@@ -133,68 +133,52 @@ void bind_control(py::module_& m) {
            "A copy in the same internal state (integrators, filters); computing with it leaves this one alone.")
       .def("__deepcopy__", &deep_copy, py::arg("memo"));
 
-  copyable(py::class_<BacksteppingGains>(m, "BacksteppingGains", "Gains of Eq. (10), all > 0.")
-      .def(py::init<>())
-      .def_readwrite("k_z", &BacksteppingGains::k_z)
-      .def_readwrite("k_psi", &BacksteppingGains::k_psi)
-      .def_readwrite("k_xi", &BacksteppingGains::k_xi)
-      .def_readwrite("k1", &BacksteppingGains::k1)
-      .def_readwrite("k2", &BacksteppingGains::k2)
-      .def_readwrite("k3", &BacksteppingGains::k3));
-  copyable(py::class_<SideslipYawGains>(m, "SideslipYawGains", "Gains of the sideslip yaw channel, all > 0.")
-      .def(py::init<>())
-      .def_readwrite("k_psi", &SideslipYawGains::k_psi)
-      .def_readwrite("k_r", &SideslipYawGains::k_r)
-      .def_readwrite("k_v", &SideslipYawGains::k_v)
-      .def_readwrite("tau_r", &SideslipYawGains::tau_r)
-      .def_readwrite("tau_v", &SideslipYawGains::tau_v)
-      .def_readwrite("v_min", &SideslipYawGains::v_min));
+  // Every gain is an attribute documented from its declaration (ParamSchema, control/*.h).
+  py::class_<BacksteppingGains> gains(m, "BacksteppingGains", "Gains of Eq. (10).");
+  bind_params(copyable(gains.def(py::init<>())));
+  py::class_<SideslipYawGains> sideslip(m, "SideslipYawGains", "Gains of the sideslip yaw channel.");
+  bind_params(copyable(sideslip.def(py::init<>())));
+  py::class_<TurnRateYawGains> turn_rate(m, "TurnRateYawGains",
+                                         "Gains of the turn-rate yaw channel (docs/control.md).");
+  bind_params(copyable(turn_rate.def(py::init<>())));
+  py::class_<IntegralGains> integral_gains(m, "IntegralGains",
+                                           "Integral action in depth and across the track (docs/control.md); 0: off.");
+  bind_params(copyable(integral_gains.def(py::init<>()).def("active", &IntegralGains::active)));
+  py::class_<GlidePathGains> glide_path(
+      m, "GlidePathGains", "Glide-path scheduling and the sink-rate governor (docs/control.md); k_t = k_i = 0: off.");
+  bind_params(copyable(glide_path.def(py::init<>()).def("active", &GlidePathGains::active)));
+  py::class_<CurrentObserverGains> observer(m, "CurrentObserverGains",
+                                            "The current observer (docs/control.md); time_constant = 0: off.");
+  bind_params(copyable(observer.def(py::init<>()).def("active", &CurrentObserverGains::active)));
   py::enum_<BacksteppingLaw>(m, "BacksteppingLaw")
       .value("SIMPLIFIED", BacksteppingLaw::kSimplified)
       .value("FULL", BacksteppingLaw::kFull);
-  copyable(py::class_<TurnRateYawGains>(m, "TurnRateYawGains", "Gains of the turn-rate yaw channel (docs/control.md).")
-      .def(py::init<>())
-      .def_readwrite("k_psi", &TurnRateYawGains::k_psi)
-      .def_readwrite("heading_distance", &TurnRateYawGains::heading_distance)
-      .def_readwrite("tail_budget", &TurnRateYawGains::tail_budget)
-      .def_readwrite("v_min", &TurnRateYawGains::v_min)
-      .def_readwrite("lookahead", &TurnRateYawGains::lookahead)
-      .def_readwrite("tail_filter", &TurnRateYawGains::tail_filter));
   py::enum_<YawChannel>(m, "YawChannel")
       .value("FAITHFUL", YawChannel::kFaithful)
       .value("SIDESLIP", YawChannel::kSideslip)
       .value("TURN_RATE", YawChannel::kTurnRate);
-  copyable(py::class_<BacksteppingConfig>(m, "BacksteppingConfig",
-                                 "The backstepping design: errors.c = pi/9 is the proposed one, 0 the baseline.")
-      .def(py::init<>())
-      .def_readwrite("name", &BacksteppingConfig::name)
-      .def_readwrite("gains", &BacksteppingConfig::gains)
-      .def_readwrite("errors", &BacksteppingConfig::errors)
-      .def_readwrite("law", &BacksteppingConfig::law)
-      .def_readwrite("yaw", &BacksteppingConfig::yaw)
-      .def_readwrite("sideslip", &BacksteppingConfig::sideslip)
-      .def_readwrite("turn_rate", &BacksteppingConfig::turn_rate)
-      .def_readwrite("limits", &BacksteppingConfig::limits));
+  py::class_<BacksteppingConfig> backstepping(
+      m, "BacksteppingConfig", "The backstepping design: errors.c = pi/9 is the proposed one, 0 the baseline.");
+  bind_params(copyable(backstepping.def(py::init<>())
+                           .def_readwrite("name", &BacksteppingConfig::name, "the preset's name")
+                           .def_readwrite("limits", &BacksteppingConfig::limits,
+                                          "the actuator limits the law knows as inputs (the vehicle's)")));
   py::class_<BacksteppingController, Controller, std::shared_ptr<BacksteppingController>>(
       m, "BacksteppingController", "Backstepping controller of Sec. 3.1; keeps its model alive.")
       .def(py::init<const GliderModel&, BacksteppingConfig>(), py::arg("model"), py::arg("config") = BacksteppingConfig{},
            py::keep_alive<1, 2>())
       .def_property_readonly("config", &BacksteppingController::config);
 
-  copyable(py::class_<PidGains>(m, "PidGains", "kp, ki, kd >= 0.")
-      .def(py::init([](double kp, double ki, double kd) { return PidGains{kp, ki, kd}; }), py::arg("kp") = 0.0,
-           py::arg("ki") = 0.0, py::arg("kd") = 0.0)
-      .def_readwrite("kp", &PidGains::kp)
-      .def_readwrite("ki", &PidGains::ki)
-      .def_readwrite("kd", &PidGains::kd));
-  copyable(py::class_<PidConfig>(m, "PidConfig", "PID of Sec. 4.1: e_psi -> delta, e_theta -> rp1, e_z -> m0.")
-      .def(py::init<>())
-      .def_readwrite("name", &PidConfig::name)
-      .def_readwrite("yaw", &PidConfig::yaw)
-      .def_readwrite("pitch", &PidConfig::pitch)
-      .def_readwrite("depth", &PidConfig::depth)
-      .def_readwrite("errors", &PidConfig::errors)
-      .def_readwrite("limits", &PidConfig::limits));
+  py::class_<PidGains> pid_gains(m, "PidGains", "Gains of one PID loop, in its input's unit per its error's.");
+  bind_params(copyable(pid_gains.def(py::init([](double kp, double ki, double kd) {
+                                       return PidGains{kp, ki, kd};
+                                     }),
+                                     py::arg("kp") = 0.0, py::arg("ki") = 0.0, py::arg("kd") = 0.0)));
+  py::class_<PidConfig> pid(m, "PidConfig", "PID of Sec. 4.1: e_psi -> delta, e_theta -> rp1, e_z -> m0.");
+  bind_params(copyable(
+      pid.def(py::init<>())
+          .def_readwrite("name", &PidConfig::name, "the preset's name")
+          .def_readwrite("limits", &PidConfig::limits, "the actuator limits the law knows as inputs (the vehicle's)")));
   py::class_<PidController, Controller, std::shared_ptr<PidController>>(m, "PidController")
       .def(py::init<PidConfig>(), py::arg("config") = PidConfig{})
       .def_property_readonly("config", &PidController::config);

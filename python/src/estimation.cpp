@@ -3,6 +3,8 @@
 // model-based velocity observer, and the estimator that combines them.
 #include "bindings.h"
 #include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/model_ekf.h"
+#include "glidetrack/estimation/sensor_models.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/estimation/tag_kalman_filter.h"
 #include "glidetrack/estimation/tank.h"
@@ -53,7 +55,24 @@ void bind_estimation(py::module_& m) {
   m.def(
       "load_tank", [](const std::string& path) { return load_tank(resolve_config(path, "tanks")); }, py::arg("path"),
       "A tank file, or a shipped one by name (e.g. 'paper_tank').");
-  py::class_<SensorConfig>(m, "SensorConfig", "Rates, latencies and noise of the camera, IMU and pressure sensor.");
+  // Every setting is an attribute documented from its declaration (ParamSchema, estimation/*.h).
+  py::class_<PinholeIntrinsics> intrinsics(m, "PinholeIntrinsics", "Pinhole calibration of the camera.");
+  bind_params(
+      copyable(intrinsics.def(py::init<>())
+                   .def("horizontal_fov", &PinholeIntrinsics::horizontal_fov, "full horizontal field of view [rad]")
+                   .def("vertical_fov", &PinholeIntrinsics::vertical_fov, "full vertical field of view [rad]")));
+  py::class_<CameraParams> camera(m, "CameraParams", "The camera with AprilTag localisation (sensor_models.h).");
+  bind_params(copyable(camera.def(py::init<>())));
+  py::class_<ImuParams> imu(m, "ImuParams", "The IMU: attitude and body rates.");
+  bind_params(copyable(imu.def(py::init<>())));
+  py::class_<PressureParams> pressure(m, "PressureParams", "The pressure sensor: depth.");
+  bind_params(copyable(pressure.def(py::init<>())));
+  py::class_<SensorConfig> sensors(m, "SensorConfig",
+                                   "Rates, latencies and noise of the camera, IMU and pressure sensor.");
+  bind_params(
+      copyable(sensors.def(py::init<>())
+                   .def("noise_free", &SensorConfig::noise_free,
+                        "The same with every noise, bias and dropout zero (rates, latencies, geometry kept).")));
   m.def(
       "load_sensor_config", [](const std::string& path) { return load_sensor_config(resolve_config(path, "sensors")); },
       py::arg("path"), "A sensor file, or a shipped one by name (e.g. 'default').");
@@ -65,18 +84,9 @@ void bind_estimation(py::module_& m) {
           py::arg("x"), "Records the truth x at t [s]; the samples that came due since the previous call (a copy).")
       .def_property_readonly("history_clamped", &SensorSuite::history_clamped);
 
-  py::class_<TagKalmanParams>(m, "TagKalmanParams")
-      .def(py::init<>())
-      .def_readwrite("initial_variance", &TagKalmanParams::initial_variance)
-      .def_readwrite("q_period", &TagKalmanParams::q_period)
-      .def_readwrite("q_position", &TagKalmanParams::q_position)
-      .def_readwrite("q_yaw", &TagKalmanParams::q_yaw)
-      .def_readwrite("q_velocity", &TagKalmanParams::q_velocity)
-      .def_readwrite("q_yaw_rate", &TagKalmanParams::q_yaw_rate)
-      .def_readwrite("r_tag_position", &TagKalmanParams::r_tag_position)
-      .def_readwrite("r_tag_yaw", &TagKalmanParams::r_tag_yaw)
-      .def_readwrite("r_depth", &TagKalmanParams::r_depth)
-      .def_readwrite("tag_gate", &TagKalmanParams::tag_gate);
+  py::class_<TagKalmanParams> kf_params(m, "TagKalmanParams",
+                                        "Settings of the tag and depth Kalman filter of Sec. 5.3.");
+  bind_params(copyable(kf_params.def(py::init<>())));
   py::class_<TagKalmanFilter> kf(m, "TagKalmanFilter",
                                  "The 8-state filter of Sec. 5.3: s = [x, y, z, psi, x_dot, y_dot, z_dot, psi_dot].");
   py::enum_<TagKalmanFilter::Update>(kf, "Update")
@@ -92,11 +102,9 @@ void bind_estimation(py::module_& m) {
       .def_property_readonly("P", &TagKalmanFilter::P)
       .def_property_readonly("last_nis", &TagKalmanFilter::last_nis);
 
-  py::class_<VelocityObserverParams>(m, "VelocityObserverParams")
-      .def(py::init<>())
-      .def_readwrite("K1", &VelocityObserverParams::K1)
-      .def_readwrite("K2", &VelocityObserverParams::K2)
-      .def_readwrite("max_speed", &VelocityObserverParams::max_speed);
+  py::class_<VelocityObserverParams> observer_params(m, "VelocityObserverParams",
+                                                     "Settings of the velocity observer of Sec. 5.3.");
+  bind_params(copyable(observer_params.def(py::init<>())));
   py::class_<ObserverInput>(m, "ObserverInput", "What the velocity observer reads at one step.")
       .def(py::init<>())
       .def_readwrite("euler", &ObserverInput::euler)
@@ -120,16 +128,10 @@ void bind_estimation(py::module_& m) {
   py::enum_<EstimatorKind>(m, "EstimatorKind", "The paper's pipeline, or the EKF on the model (model_ekf.h).")
       .value("PAPER", EstimatorKind::kPaper)
       .value("MODEL_EKF", EstimatorKind::kModelEkf);
-  py::class_<EstimatorParams>(m, "EstimatorParams")
-      .def(py::init<>())
-      .def_readwrite("kind", &EstimatorParams::kind)
-      .def_readwrite("kf", &EstimatorParams::kf)
-      .def_readwrite("observer", &EstimatorParams::observer)
-      .def_readwrite("tag_timeout", &EstimatorParams::tag_timeout)
-      .def_readwrite("imu_timeout", &EstimatorParams::imu_timeout)
-      .def_readwrite("depth_timeout", &EstimatorParams::depth_timeout)
-      .def_readwrite("yaw_offset_time_constant", &EstimatorParams::yaw_offset_time_constant)
-      .def_readwrite("max_dt", &EstimatorParams::max_dt);
+  py::class_<ModelEkfParams> ekf_params(m, "ModelEkfParams", "Settings of the EKF on the Eq. (2) model (model_ekf.h).");
+  bind_params(copyable(ekf_params.def(py::init<>())));
+  py::class_<EstimatorParams> estimator_params(m, "EstimatorParams", "An estimator file's settings.");
+  bind_params(copyable(estimator_params.def(py::init<>())));
   m.def(
       "load_estimator_params",
       [](const std::string& path) { return load_estimator_params(resolve_config(path, "sensors")); }, py::arg("path"),

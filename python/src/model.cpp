@@ -5,6 +5,7 @@
 
 #include "bindings.h"
 #include "glidetrack/actuators/actuators.h"
+#include "glidetrack/control/backstepping.h"
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/glider_model.h"
@@ -15,6 +16,13 @@
 namespace glidetrack::python {
 
 namespace {
+
+// c is a setting of the backstepping preset (its key `c`), kept in the error settings.
+std::string c_doc() {
+  for (const ParamRow& r : param_rows<BacksteppingConfig>())
+    if (r.attribute == "errors.c") return detail::setting_doc(r);
+  return {};
+}
 
 std::string repr_input(const Input& u) {
   std::ostringstream o;
@@ -170,12 +178,11 @@ void bind_model(py::module_& m) {
       py::arg("model"), py::arg("glide_angle"), py::arg("V"), py::arg("alpha_max") = 0.6, py::arg("scan_points") = 600,
       "The inputs (m0, rp1) of a steady glide at glide angle [rad] and speed V [m/s].");
 
-  copyable(py::class_<ErrorSettings>(m, "ErrorSettings", "Settings of the tracking errors (Eqs. 6-8, Sec. 4.1).")
-      .def(py::init<>())
-      .def_readwrite("c", &ErrorSettings::c)
-      .def_readwrite("eps0", &ErrorSettings::eps0)
-      .def_readwrite("l", &ErrorSettings::l)
-      .def_readwrite("regularise", &ErrorSettings::regularise));
+  py::class_<ErrorSettings> errors(m, "ErrorSettings", "Settings of the tracking errors (Eqs. 6-8, Sec. 4.1).");
+  bind_params(copyable(errors.def(py::init<>())
+                           .def_readwrite("c", &ErrorSettings::c, c_doc().c_str())
+                           .def_readwrite("regularise", &ErrorSettings::regularise,
+                                          "regularise e_psi near e_rho = 0 (Sec. 4.1); always on in a run")));
   py::class_<TrackingErrors>(m, "TrackingErrors", "Errors of Eqs. (6)-(8), desired minus actual.")
       .def_readonly("e_x", &TrackingErrors::e_x)
       .def_readonly("e_y", &TrackingErrors::e_y)
