@@ -3,6 +3,7 @@
 // one sensor-suite sample. Allocation-freedom is asserted by tests/estimation/test_estimator_allocation.cpp.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <string>
 
 #include "glidetrack/estimation/estimator.h"
@@ -31,13 +32,14 @@ SensorConfig bench_sensors() {
 struct Fixture {
   GliderModel model{miniglider_params()};
   SensorSuite sensors{bench_sensors(), load_tank(source("config/tanks/paper_tank.yaml")), 1};
-  Estimator estimator;
+  std::unique_ptr<Estimator> made;
+  Estimator& estimator;
   MeasurementBundle bundle;
   Input u{0.008, 0.015, 0.3};
 
   // A bundle with all three streams and `fixes` tag fixes, for the estimator of `file`.
   Fixture(int fixes, const std::string& file)
-      : estimator(model, load_estimator_params(source(file))) {
+      : made(make_estimator(model, load_estimator_params(source(file)))), estimator(*made) {
     const Vector12 x = gliding_state();
     for (int k = 0; k <= 10; ++k) bundle = sensors.sample(0.1 * k, x);
     bundle.camera.valid = fixes > 0;

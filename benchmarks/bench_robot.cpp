@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "glidetrack/control/controller_config.h"
-#include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/paper_estimator.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/robot/robot_cycle.h"
@@ -57,7 +57,7 @@ std::vector<std::array<std::string, kNumSensorChannels>> reply_lines() {
 struct Pipeline {
   GliderModel model{miniglider_params()};
   ActuatorWiring wiring;
-  Estimator estimator{model, load_estimator_params(source("config/sensors/estimator.yaml"))};
+  PaperEstimator estimator{model, load_estimator_params(source("config/sensors/estimator.yaml"))};
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Reference> reference = make_named_reference("eq21");
   FailsafeMonitor failsafe{FailsafeSettings{}};

@@ -3,6 +3,7 @@
 // model-based velocity observer, and the estimator that combines them.
 #include "bindings.h"
 #include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/paper_estimator.h"
 #include "glidetrack/estimation/model_ekf.h"
 #include "glidetrack/estimation/sensor_models.h"
 #include "glidetrack/estimation/sensor_suite.h"
@@ -151,8 +152,11 @@ void bind_estimation(py::module_& m) {
       .def_readonly("sigma", &Estimate::sigma, "filter std. dev. of x, y, z [m], psi [rad]")
       .def_readonly("current_I", &Estimate::current_I, "estimated water current [m/s] (MODEL_EKF; else 0)")
       .def_readonly("health", &Estimate::health);
-  py::class_<Estimator>(m, "Estimator", "Kalman filter, velocity observer and IMU combined (Sec. 5.3).")
-      .def(py::init<const GliderModel&, const EstimatorParams&>(), py::arg("model"), py::arg("params") = EstimatorParams{})
+  py::class_<Estimator>(m, "Estimator",
+                        "The estimator an estimator file names (Sec. 5.3): the paper's Kalman filter, velocity "
+                        "observer and IMU, or the model EKF.")
+      .def(py::init([](const GliderModel& model, const EstimatorParams& params) { return make_estimator(model, params); }),
+           py::arg("model"), py::arg("params") = EstimatorParams{})
       .def(
           "reset",
           [](Estimator& e, const Vector12& x, double t0) {
@@ -164,7 +168,13 @@ void bind_estimation(py::module_& m) {
       .def("update", &Estimator::update, py::arg("y"), py::arg("u"), py::arg("dt"),
            py::return_value_policy::copy, "One estimator cycle; returns the Estimate.")
       .def_property_readonly("estimate", &Estimator::estimate, py::return_value_policy::copy)
-      .def_property_readonly("yaw_offset", &Estimator::yaw_offset);
+      .def_property_readonly(
+          "yaw_offset",
+          [](const Estimator& e) -> py::object {
+            if (const auto* p = dynamic_cast<const PaperEstimator*>(&e)) return py::float_(p->yaw_offset());
+            return py::none();
+          },
+          "IMU yaw offset psi_kf - psi_imu the paper's pipeline has learned [rad]; None for the model EKF");
 }
 
 }  // namespace glidetrack::python

@@ -67,12 +67,12 @@ int run_robot(const RunRobotOptions& opt) {
   }
 
   const GliderModel model(cfg.vehicle);
-  Estimator estimator(model, cfg.estimator);
+  const std::unique_ptr<Estimator> estimator = make_estimator(model, cfg.estimator);
   std::unique_ptr<Controller> controller = make_controller(cfg.controller, model);
   FailsafeMonitor failsafe(cfg.failsafe);
   const TextProtocol protocol(cfg.protocol);
   RobotLink link(protocol, cfg.link);
-  RobotCycle cycle(estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
+  RobotCycle cycle(*estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
                      1.0 / cfg.runtime.rate);
   RobotRuntime runtime(link, cycle, cfg.runtime);
 

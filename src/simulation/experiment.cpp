@@ -95,9 +95,9 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
     throw std::invalid_argument("an experiment trial's current is ExperimentSettings::current; sim.current_I must be zero");
   const GliderModel model(st.model);
   const GliderModel plant_model(st.plant);
-  Estimator estimator(model, st.estimator);
+  const std::unique_ptr<Estimator> estimator = make_estimator(model, st.estimator);
   SensorSuite sensors(st.sensors, st.tank, seed);
-  ControlCycle cycle(controller, reference, st.sim.limits, st.sim.control_period, &estimator, st.feedback);
+  ControlCycle cycle(controller, reference, st.sim.limits, st.sim.control_period, estimator.get(), st.feedback);
   PlantSimulator plant(plant_model, PlantSettings::of(st.sim),
                        WaterCurrent(st.current, Rng::stream(seed, kCurrentStream), st.sim.dt));
   std::optional<TrialLog> trial_log;
@@ -135,7 +135,7 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
     return cycle.act(t, achieved).command;
   };
   auto sink = [&](double t, const Vector12& x, const Input& achieved, const Input& command, bool plant_limit) {
-    const Estimate& est = estimator.estimate();
+    const Estimate& est = estimator->estimate();
     const ReferenceSample& ref = cycle.result().reference;
     const TrackingErrors e = errors_of(x, ref, st.metric_errors);
     const bool euler_limit = plant_limit || euler_domain_left(est.x.x[kTheta]);

@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "glidetrack/estimation/ekf_estimator.h"
 #include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/paper_estimator.h"
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/estimation/tank.h"
 #include "glidetrack/io/config_reader.h"
@@ -105,7 +108,8 @@ inline std::vector<PipelineSample> run_pipeline(const PipelineOptions& o) {
   const GliderModel plant(miniglider_params());
   const GliderModel estimator_model(o.estimator_vehicle ? *o.estimator_vehicle : miniglider_params());
   SensorSuite sensors(o.sensors, paper_tank(), o.seed);
-  Estimator estimator(estimator_model, o.estimator);
+  const std::unique_ptr<Estimator> made = make_estimator(estimator_model, o.estimator);
+  Estimator& estimator = *made;
   const Vector12 x0 = o.spiral.initial_state(plant);
   State s0;
   s0.x = x0;

@@ -183,7 +183,7 @@ TEST(Estimator, LearnsTheImuHeadingOffsetWhileTagsAreSeen) {
   o.sensors = biased_sensors();
   const GliderModel plant(miniglider_params());
   SensorSuite sensors(o.sensors, paper_tank(), 3);
-  Estimator est(plant, o.estimator);
+  PaperEstimator est(plant, o.estimator);
   const Vector12 x0 = o.spiral.initial_state(plant);
   State s0;
   s0.x = x0;
@@ -210,7 +210,7 @@ TEST(Estimator, NoiseFreeTheVelocityEstimateConvergesToTheTrueVb) {
   o.sensors = default_sensors().noise_free();
   const GliderModel plant(miniglider_params());
   SensorSuite sensors(o.sensors, paper_tank(), 1);
-  Estimator est(plant, o.estimator);
+  PaperEstimator est(plant, o.estimator);
   const Vector12 x0 = o.spiral.initial_state(plant);
   State s0;
   s0.x = x0;
@@ -366,7 +366,7 @@ TEST(Estimator, WithEveryStreamSilentTheEstimateStaysFiniteAndStale) {
 
 TEST(Estimator, NonFiniteInputsAndTimeStepsAreFlaggedAndIgnored) {
   const GliderModel model(miniglider_params());
-  Estimator est(model, EstimatorParams{});
+  PaperEstimator est(model, EstimatorParams{});
   State s0;
   s0.x[kZ] = 0.5;
   s0.x[kV1] = 0.04;
@@ -390,7 +390,7 @@ TEST(Estimator, NonFiniteInputsAndTimeStepsAreFlaggedAndIgnored) {
 TEST(Estimator, AZeroTimeStepFusesMeasurementsWithoutPropagating) {
   // Given a fresh estimator at t0 = 2 s and a first bundle with a depth reading
   const GliderModel model(miniglider_params());
-  Estimator est(model, EstimatorParams{});
+  PaperEstimator est(model, EstimatorParams{});
   State s0;
   s0.x[kZ] = 0.5;
   s0.x[kV1] = 0.04;
@@ -410,7 +410,7 @@ TEST(Estimator, AZeroTimeStepFusesMeasurementsWithoutPropagating) {
 
 TEST(Estimator, AHugeButFiniteMeasurementCannotPoisonTheEstimate) {
   const GliderModel model(miniglider_params());
-  Estimator est(model, EstimatorParams{});
+  PaperEstimator est(model, EstimatorParams{});
   State s0;
   s0.x[kZ] = 0.5;
   est.reset(s0);
@@ -431,11 +431,11 @@ TEST(Estimator, RejectsInvalidParametersAndInitialStates) {
   const GliderModel model(miniglider_params());
   EstimatorParams p;
   p.imu_timeout = 0.0;
-  EXPECT_THROW(Estimator(model, p), std::invalid_argument);
+  EXPECT_THROW(make_estimator(model, p), std::invalid_argument);
   p = EstimatorParams{};
   p.kf.r_depth = -1.0;
-  EXPECT_THROW(Estimator(model, p), std::invalid_argument);
-  Estimator est(model, EstimatorParams{});
+  EXPECT_THROW(make_estimator(model, p), std::invalid_argument);
+  PaperEstimator est(model, EstimatorParams{});
   State bad;
   bad.x[kX] = std::nan("");
   EXPECT_THROW(est.reset(bad), std::invalid_argument);

@@ -28,7 +28,8 @@ TEST(EstimatorAllocation, SensingAndEstimatorUpdatesAllocateNothing) {
     // all built before the window
     const GliderModel plant(miniglider_params());
     SensorSuite sensors(default_sensors(), paper_tank(), 5);
-    Estimator est(plant, params);
+    const std::unique_ptr<Estimator> made = make_estimator(plant, params);
+    Estimator& est = *made;
     const YoYoSpiral spiral;
     State s0;
     s0.x = spiral.initial_state(plant);

@@ -72,7 +72,7 @@ TEST(ModelEkf, LearnsTheDragAndLiftOffsetsOfAMismatchedModel) {
   const GliderModel plant(miniglider_params());
   const YoYoSpiral spiral;
   SensorSuite sensors(default_sensors(), paper_tank(), 7);
-  Estimator est(GliderModel(wrong), ekf_estimator());
+  ModelEkfEstimator est(GliderModel(wrong), ekf_estimator());
   Vector12 x = spiral.initial_state(plant);
   Vector13 xq = plant_state(x);
   State s0;
@@ -86,7 +86,7 @@ TEST(ModelEkf, LearnsTheDragAndLiftOffsetsOfAMismatchedModel) {
     for (int i = 0; i < 10; ++i) rk4_plant_step(plant, u, xq, 0.01);
     x = euler_state(xq, x);
   }
-  const EkfVector& s = est.model_ekf().x();
+  const EkfVector& s = est.filter().x();
   const double dCD = miniglider_params().hydro.C_D0 - wrong.hydro.C_D0;
   const double dCL = miniglider_params().hydro.C_L_alpha - wrong.hydro.C_L_alpha;
   std::printf("[figure] offsets learnt over 600 s: dC_D0 %.3f (true %.3f), dC_L_alpha %.2f (true %.2f)\n",
@@ -102,7 +102,7 @@ TEST(ModelEkf, EstimatesAConstantWaterCurrentWhileTagsAreSeen) {
   const Eigen::Vector3d current(0.005, -0.002, 0.0);
   const YoYoSpiral spiral;
   SensorSuite sensors(default_sensors(), paper_tank(), 3);
-  Estimator est(plant, ekf_estimator());
+  ModelEkfEstimator est(plant, ekf_estimator());
   Vector12 x = spiral.initial_state(plant);
   Vector13 xq = plant_state(x);
   State s0;
@@ -216,7 +216,7 @@ TEST(ModelEkf, WithEveryStreamSilentTheEstimateStaysFiniteAndStale) {
 
 TEST(ModelEkf, AHugeButFiniteMeasurementCannotPoisonTheEstimate) {
   const GliderModel model(miniglider_params());
-  Estimator est(model, ekf_estimator());
+  ModelEkfEstimator est(model, ekf_estimator());
   State s0;
   s0.x[kZ] = 0.5;
   s0.x[kV1] = 0.04;

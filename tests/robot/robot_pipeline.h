@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "glidetrack/control/controller_config.h"
-#include "glidetrack/estimation/estimator.h"
+#include "glidetrack/estimation/paper_estimator.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/robot/robot_cycle.h"
 #include "robot_test_util.h"
@@ -16,7 +16,7 @@ namespace glidetrack::test {
 struct Pipeline {
   GliderModel model{miniglider_params()};
   ActuatorWiring wiring = wiring_for(model);
-  Estimator estimator{model, load_estimator_params(source_path("config/sensors/estimator.yaml"))};
+  PaperEstimator estimator{model, load_estimator_params(source_path("config/sensors/estimator.yaml"))};
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Reference> reference = make_named_reference("eq21");
   FailsafeMonitor failsafe;

@@ -69,7 +69,8 @@ Track fly_in_process(const std::string& sim_yaml_path, const std::string& run_ya
   const RunRobotConfig rc = load_run_robot_config(run_yaml_path);
   const GliderModel plant(sc.vehicle), model(rc.vehicle);
   SensorSuite suite(sc.sensor_noise ? sc.sensors : sc.sensors.noise_free(), sc.tank, sc.sensor_seed);
-  Estimator estimator(model, rc.estimator);
+  const std::unique_ptr<Estimator> made = make_estimator(model, rc.estimator);
+  Estimator& estimator = *made;
   std::unique_ptr<Controller> controller = make_controller(rc.controller, model);
   FailsafeMonitor failsafe(rc.failsafe);
   const TextProtocol protocol(rc.protocol);

@@ -1,37 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The state estimator of the experiments (Sec. 5.3): the AprilTag/depth Kalman filter
-// (tag_kalman_filter.h), the model-based velocity observer (velocity_observer.h) and the IMU,
-// combined into a full State estimate for the controllers.
+// The state estimators of the experiments (Sec. 5.3), behind one interface: each turns the
+// measurements of a control cycle (IMU, depth, AprilTag fixes; measurements.h) and the inputs
+// applied into a full State estimate for the controllers. Two pipelines, one class each:
+//   PaperEstimator (paper_estimator.h)   the AprilTag/depth Kalman filter, the model-based
+//                                        velocity observer and the IMU, as in the paper;
+//   ModelEkfEstimator (ekf_estimator.h)  one extended Kalman filter on the Eq. (2) model.
+// make_estimator() makes the one an estimator file names.
 //
 // One update(y, u, dt) per control cycle, in this order:
-//   1. accept the IMU sample and the depth of the bundle if they are finite;
-//   2. Kalman prediction over dt;
-//   3. one observer step over dt with R(phi_imu, theta_imu, psi_kf), w_imu, the inputs u and the depth;
-//   4. Kalman updates with every finite tag fix inside the gate, then with the depth;
-//   5. mode: while a tag fix was accepted within tag_timeout the observer's planar position is
-//      re-anchored to the filter and the IMU yaw offset (psi_kf - psi_imu) is tracked with time
-//      constant yaw_offset_time_constant. After tag_timeout without a fix (dead reckoning,
-//      Sec. 5.3) the observer propagates the planar position (b_hat_xy, R v_hat) and the IMU the
-//      yaw (psi_imu + offset, frozen when the tags were lost); the filter's covariance keeps
-//      growing, so the first fix after the gap pulls the estimate straight back.
-// Output: p_I = filter [x, y, z]; euler = [phi_imu, theta_imu, psi_kf]; v_B = observer v_hat;
-//         w_B = IMU rates.
+//   1. (here) accept the IMU sample and the depth of the bundle if they are finite, and the inputs;
+//   2. predict(step): the pipeline propagates over step = min(dt, max_dt) with the inputs, and,
+//      the paper's observer, with the attitude and depth just accepted;
+//   3. correct(y): the pipeline fuses the measurements and sets its mode;
+//   4. (here) the estimate, or the last finite one if the pipeline's state turned non-finite.
 //
 // Degraded modes (never a NaN in the output):
 //   * a non-finite sample of any stream is rejected and counted, as if it had not arrived;
 //   * IMU silent for imu_timeout: roll, pitch and rates are held at their last values, imu_stale;
-//     in dead reckoning the yaw is then propagated by the filter alone;
-//   * depth silent for depth_timeout: depth from tags and prediction only, the observer runs
-//     without its correction term, depth_stale;
+//   * depth silent for depth_timeout: depth_stale;
 //   * non-finite m0 or delta: the previous inputs are used, input_rejected;
 //   * dt not finite or < 0: nothing is propagated, dt_rejected; dt > max_dt: propagated as
 //     max_dt, dt_clamped (dt = 0 is a valid measurement-only cycle, e.g. the first one at t0);
-//   * if the internal state still turned non-finite, filter and observer restart from the last
-//     finite estimate, recovered.
+//   * if the pipeline's state still turned non-finite, it restarts from the last finite
+//     estimate, recovered.
 // Nothing in update() allocates.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "glidetrack/estimation/measurements.h"
@@ -132,8 +128,7 @@ struct Estimate {
 
 class Estimator {
  public:
-  /// Copies the model (used by the observer). Throws std::invalid_argument on invalid params.
-  Estimator(const GliderModel& model, const EstimatorParams& params);
+  virtual ~Estimator() = default;
 
   /// Starts from a known state at time t0 [s] (the robot's launch pose; it counts as a tag fix).
   void reset(const State& initial, double t0 = 0.0);
@@ -144,34 +139,49 @@ class Estimator {
   const Estimate& update(const MeasurementBundle& y, const Input& u, double dt);
 
   const Estimate& estimate() const { return est_; }
-  const TagKalmanFilter& filter() const { return kf_; }
-  const ModelEkf& model_ekf() const { return ekf_; }
-  const VelocityObserver& observer() const { return observer_; }
   const EstimatorParams& params() const { return params_; }
-  /// Current IMU yaw offset psi_kf - psi_imu [rad] and whether it has been learned yet.
-  double yaw_offset() const { return yaw_offset_; }
-  bool yaw_offset_valid() const { return yaw_offset_valid_; }
+
+ protected:
+  /// Throws std::invalid_argument on invalid params.
+  explicit Estimator(const EstimatorParams& params);
+
+  /// The pipeline's state from a known one: at the start of a run (new_run, which also clears
+  /// what the pipeline learned), or to recover from a non-finite state.
+  virtual void restart(const State& s, bool new_run) = 0;
+  /// Propagates over step [s] (> 0) with the inputs and the samples held.
+  virtual void predict(double step) = 0;
+  /// Fuses the measurements of the cycle (the IMU and depth are accepted already, see `now`);
+  /// step is the cycle's propagation (0 for none). Sets tags_accepted, tags_gated and
+  /// time_since_tag of the health, and adds to nonfinite_rejected.
+  virtual void correct(const MeasurementBundle& y, double step) = 0;
+  /// The estimate of the pipeline's state: position, attitude, velocities, sigma and current.
+  /// False if that state is not finite.
+  virtual bool write(Estimate& e) const = 0;
+
+  /// What the cycle accepted (step 1), held for the pipelines.
+  struct Samples {
+    Eigen::Vector2d roll_pitch = Eigen::Vector2d::Zero();  ///< IMU roll, pitch [rad]
+    double imu_yaw = 0.0;                                  ///< IMU yaw [rad]
+    Eigen::Vector3d w_B = Eigen::Vector3d::Zero();         ///< IMU rates [rad/s]
+    double z = 0.0;                                        ///< depth [m]
+    double z_previous = 0.0;                               ///< depth before this cycle's [m]
+    bool depth_was_stale = true;                           ///< depth was stale before this cycle
+    bool have_imu = false, have_depth = false;             ///< any sample since reset
+    bool imu_now = false, depth_now = false;               ///< a sample this cycle
+    Input u;                                               ///< inputs applied
+  };
+  const Samples& samples() const { return samples_; }
+  EstimatorHealth& health() { return est_.health; }
 
  private:
-  void propagate_paper(const MeasurementBundle& y, double step, bool imu_now, bool depth_now, double z_previous,
-                       bool depth_was_stale);
-  void propagate_ekf(const MeasurementBundle& y, double step, bool imu_now, bool depth_now);
-
   EstimatorParams params_;
-  TagKalmanFilter kf_;
-  VelocityObserver observer_;
-  ModelEkf ekf_;
+  Samples samples_;
   Estimate est_;
   State last_good_;
-  Input u_;
-  Eigen::Vector2d roll_pitch_ = Eigen::Vector2d::Zero();
-  Eigen::Vector3d w_B_ = Eigen::Vector3d::Zero();
-  double imu_yaw_ = 0.0;
-  double z_meas_ = 0.0;
-  bool have_imu_ = false;
-  bool have_depth_ = false;
-  double yaw_offset_ = 0.0;
-  bool yaw_offset_valid_ = false;
 };
+
+/// The estimator an estimator file names (params.kind), on `model`, which it copies.
+/// Throws std::invalid_argument on invalid params.
+std::unique_ptr<Estimator> make_estimator(const GliderModel& model, const EstimatorParams& params);
 
 }  // namespace glidetrack
