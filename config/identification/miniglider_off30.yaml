@@ -5,6 +5,7 @@
 #   down: m3, C_D0, C_D_delta, C_L_alpha, C_M0, C_MY_delta, K_q2
 # Every other value is Table 1. A vehicle file (io/vehicle_file.h): {value, unit} per entry.
 name: "Miniglider start point: the 15 identified parameters of Table 1 off by 30 %"
+mass_model: lumped                            # the paper's Eq. (2): M, J lumped with the added mass (Table 1)
 mass:
   m1: {value: 19.5143, unit: kg}                  # diagonal of M incl. added mass
   m2: {value: 6.077, unit: kg}
@@ -41,3 +42,16 @@ actuator_map:
   m0_s: {value: -0.051, unit: kg}                 # m0 = (mu - m0_c) * m0_s
   rp1_c: {value: 0.445, unit: 1}                  # slider position giving rp1 = 0
   rp1_s: {value: -0.1, unit: m}                   # rp1 = (mu - rp1_c) * rp1_s
+actuators:                                    # Sec. 4.1: range and rate of each input
+  buoyancy:                                   # net buoyancy m0 of the syringe pump
+    min: {value: -0.0279, unit: kg}
+    max: {value: 0.0225, unit: kg}
+    rate: {value: 0.00172, unit: kg/s}
+  shifting_mass:                              # the movable mass m_bar's position rp1 on body x
+    min: {value: -0.0555, unit: m}
+    max: {value: 0.0445, unit: m}
+    rate: {value: 0.0125, unit: m/s}
+  tail:                                       # the tail angle delta
+    min: {value: -1.92, unit: rad}
+    max: {value: 1.92, unit: rad}
+    rate: {value: 1.05, unit: rad/s}

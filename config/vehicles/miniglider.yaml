@@ -4,6 +4,7 @@
 # (SI, angles in rad). Every hydrodynamic force is 0.5*rho*V^2*S*C and every
 # moment 0.5*rho*V^2*S*C with C in m or m/rad (Eq. 4).
 name: "Miniglider"
+mass_model: lumped                            # the paper's Eq. (2): M, J lumped with the added mass (Table 1)
 mass:
   m1: {value: 15.011, unit: kg}                 # diagonal of M incl. added mass
   m2: {value: 6.077, unit: kg}
@@ -40,3 +41,16 @@ actuator_map:
   m0_s: {value: -0.051, unit: kg}               # m0 = (mu - m0_c) * m0_s
   rp1_c: {value: 0.445, unit: "1"}              # slider position giving rp1 = 0
   rp1_s: {value: -0.1, unit: m}                 # rp1 = (mu - rp1_c) * rp1_s
+actuators:                                    # Sec. 4.1: range and rate of each input
+  buoyancy:                                   # net buoyancy m0 of the syringe pump
+    min: {value: -0.0279, unit: kg}
+    max: {value: 0.0225, unit: kg}
+    rate: {value: 0.00172, unit: kg/s}
+  shifting_mass:                              # the movable mass m_bar's position rp1 on body x
+    min: {value: -0.0555, unit: m}
+    max: {value: 0.0445, unit: m}
+    rate: {value: 0.0125, unit: m/s}
+  tail:                                       # the tail angle delta
+    min: {value: -1.92, unit: rad}
+    max: {value: 1.92, unit: rad}
+    rate: {value: 1.05, unit: rad/s}

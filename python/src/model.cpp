@@ -27,7 +27,9 @@ std::string c_doc() {
 std::string repr_input(const Input& u) {
   std::ostringstream o;
   o.precision(17);
-  o << "Input(m0=" << u.m0 << ", rp1=" << u.rp1 << ", delta=" << u.delta << ")";
+  o << "Input(m0=" << u.m0 << ", rp1=" << u.rp1 << ", delta=" << u.delta;
+  if (u.gamma != 0.0) o << ", gamma=" << u.gamma;
+  o << ")";
   return o.str();
 }
 
@@ -50,14 +52,20 @@ void bind_model(py::module_& m) {
                                 "No steady glide exists for the inputs (or for the glide asked for).",
                                 PyExc_RuntimeError, nullptr));
 
-  copyable(py::class_<Input>(m, "Input", "The three inputs: m0 [kg] (> 0 sinks), rp1 [m] (> 0 forward), delta [rad].")
-      .def(py::init([](double m0, double rp1, double delta) { return Input{m0, rp1, delta}; }), py::arg("m0") = 0.0,
-           py::arg("rp1") = 0.0, py::arg("delta") = 0.0)
-      .def_readwrite("m0", &Input::m0)
-      .def_readwrite("rp1", &Input::rp1)
-      .def_readwrite("delta", &Input::delta)
-      .def("__iter__", [](const Input& u) { return py::iter(py::make_tuple(u.m0, u.rp1, u.delta)); })
-      .def("__eq__", [](const Input& a, const Input& b) { return a.m0 == b.m0 && a.rp1 == b.rp1 && a.delta == b.delta; })
+  copyable(py::class_<Input>(m, "Input",
+                             "The inputs: m0 [kg] (> 0 sinks), rp1 [m] (> 0 forward), delta [rad] (the tail), "
+                             "gamma [rad] (the roll of the movable mass, for gliders that turn by it).")
+      .def(py::init([](double m0, double rp1, double delta, double gamma) { return Input{m0, rp1, delta, gamma}; }),
+           py::arg("m0") = 0.0, py::arg("rp1") = 0.0, py::arg("delta") = 0.0, py::arg("gamma") = 0.0)
+      .def_readwrite("m0", &Input::m0, "net buoyancy [kg], > 0 sinks")
+      .def_readwrite("rp1", &Input::rp1, "movable-mass shift along body x [m], > 0 forward")
+      .def_readwrite("delta", &Input::delta, "tail angle [rad]")
+      .def_readwrite("gamma", &Input::gamma, "roll of the movable mass about body x [rad]")
+      .def("__iter__", [](const Input& u) { return py::iter(py::make_tuple(u.m0, u.rp1, u.delta)); },
+           "m0, rp1, delta (a glider that turns by its rolling mass has gamma besides)")
+      .def("__eq__", [](const Input& a, const Input& b) {
+        return a.m0 == b.m0 && a.rp1 == b.rp1 && a.delta == b.delta && a.gamma == b.gamma;
+      })
       .def("__repr__", &repr_input));
 
   copyable(py::class_<HydroCoefficients>(m, "HydroCoefficients", "Hydrodynamic coefficients of Eq. (4) / Eq. (20).")
@@ -135,7 +143,8 @@ void bind_model(py::module_& m) {
           },
           py::arg("x"), py::arg("u"), py::arg("current") = Eigen::Vector3d::Zero(),
           "dX/dt of Eq. (2) for the 12-state x and input u, optionally in a uniform current [m/s, NED].")
-      .def("input_affine", &GliderModel::input_affine, py::arg("x"))
+      .def("input_affine", &GliderModel::input_affine, py::arg("x"), py::arg("at") = Input{},
+           "the Eq. (5) split of the accelerations at state x (for a rigid body, with the mass matrix at inputs `at`)")
       .def(
           "loads",
           [](const GliderModel& g, const Vector12& x, double delta) {
@@ -157,6 +166,8 @@ void bind_model(py::module_& m) {
       .def_readonly("residual", &SteadyGlide::residual)
       .def_readonly("stable", &SteadyGlide::stable)
       .def_readonly("max_real_eigenvalue", &SteadyGlide::max_real_eigenvalue)
+      .def_readonly("stable_longitudinal", &SteadyGlide::stable_longitudinal)
+      .def_readonly("max_real_eigenvalue_longitudinal", &SteadyGlide::max_real_eigenvalue_longitudinal)
       .def_readonly("n_equilibria", &SteadyGlide::n_equilibria)
       .def("state", &SteadyGlide::state, py::arg("p_I") = Eigen::Vector3d::Zero(), py::arg("psi") = 0.0)
       .def("input", &SteadyGlide::input)

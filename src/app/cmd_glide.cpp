@@ -64,8 +64,11 @@ int run_glide(const GlideOptions& opt) {
     require_finite(opt.m0, "--m0");
     require_finite(opt.rp1, "--rp1");
     // Net buoyancy is weight minus buoyancy: its size cannot exceed the vehicle's mass.
-    if (!(std::abs(opt.m0) <= params.m1))
-      throw CLI::ValidationError("--m0", "expected a net buoyancy with |m0| <= m1 = " + shortest(params.m1) +
+    const bool rigid = params.mass_model == MassModel::kRigidBody;
+    const double mass = rigid ? params.rigid.hull_mass + params.rigid.movable_mass : params.m1;
+    if (!(std::abs(opt.m0) <= mass))
+      throw CLI::ValidationError("--m0", std::string("expected a net buoyancy with |m0| <= ") +
+                                             (rigid ? "hull + movable mass = " : "m1 = ") + shortest(mass) +
                                              " kg (the vehicle's mass), got " + shortest(opt.m0));
     r = solve_steady_glide(model, opt.m0, opt.rp1);
   }
@@ -88,6 +91,15 @@ int run_glide(const GlideOptions& opt) {
   print_angle("glide angle", g.glide_angle);
   std::printf("  %-12s [%.9g, %.9g, %.9g] m/s\n", "v_b", g.v_B[0], g.v_B[1], g.v_B[2]);
   print_line("residual", g.residual, "(max |v_dot| [m/s^2], |w_dot| [rad/s^2])");
+  const std::string lon = " (largest real eigenvalue " + shortest(g.max_real_eigenvalue_longitudinal) + " 1/s)";
+  const std::string all = " (largest real eigenvalue " + shortest(g.max_real_eigenvalue) + " 1/s)";
+  if (g.stable)
+    std::printf("  %-12s stable%s\n", "stability", all.c_str());
+  else if (g.stable_longitudinal)
+    std::printf("  %-12s stable in the vertical plane%s; the lateral motion is not%s\n", "stability", lon.c_str(),
+                all.c_str());
+  else
+    std::printf("  %-12s unstable%s\n", "stability", all.c_str());
   return kExitOk;
 }
 

@@ -51,18 +51,27 @@ void require_in_range(const ConfigNode& at, double v, const ChannelLimits& c, co
 }  // namespace
 
 ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits& base) {
-  if (!node.is_map()) node.fail("expected a map of channels (m0, rp1, delta), got " + node.describe());
-  node.allow_keys({"m0", "rp1", "delta"});
+  if (!node.is_map()) node.fail("expected a map of channels (m0, rp1, delta, gamma), got " + node.describe());
+  node.allow_keys({"m0", "rp1", "delta", "gamma"});
   ActuatorLimits l = base;
-  if (node.has("m0")) l.m0 = read_channel(node.at("m0"), base.m0, "kg");
-  if (node.has("rp1")) l.rp1 = read_channel(node.at("rp1"), base.rp1, "m");
-  if (node.has("delta")) l.delta = read_channel(node.at("delta"), base.delta, "rad");
+  const std::pair<const char*, ChannelLimits ActuatorLimits::*> channels[] = {
+      {"m0", &ActuatorLimits::m0}, {"rp1", &ActuatorLimits::rp1}, {"delta", &ActuatorLimits::delta},
+      {"gamma", &ActuatorLimits::gamma}};
+  const char* const units[] = {"kg", "m", "rad", "rad"};
+  for (int i = 0; i < 4; ++i) {
+    const auto& [key, member] = channels[i];
+    if (!node.has(key)) continue;
+    if (!(base.*member).used)
+      node.at(key).fail(std::string("expected limits only for the vehicle's actuators: it has no ") + key);
+    l.*member = read_channel(node.at(key), base.*member, units[i]);
+  }
   node.finish();
   return l;
 }
 
-SimulationSettings read_simulation_settings(const ConfigNode& node) {
+SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators) {
   SimulationSettings s;
+  s.limits = vehicle_actuators;
   for (const char* key : kSettingsKeys) node.has(key);  // known keys of the shared map
   s.duration = node.get_positive("duration");
 
@@ -129,7 +138,7 @@ SimulationSettings read_simulation_settings(const ConfigNode& node) {
     node.at("duration").fail("expected a whole number of control periods (" + num(s.control_period) + " s), got " +
                              node.at("duration").describe() + " s");
 
-  if (node.has("actuator_limits")) s.limits = read_actuator_limits(node.at("actuator_limits"));
+  if (node.has("actuator_limits")) s.limits = read_actuator_limits(node.at("actuator_limits"), vehicle_actuators);
   // Every condition of validate() is checked above at its key; this keeps the two in step.
   try {
     validate(s);
@@ -214,7 +223,7 @@ Scenario read_scenario(const ConfigNode& root) {
   sc.vehicle_file = root.get_file("vehicle");
   sc.vehicle = load_vehicle_file(sc.vehicle_file);
 
-  sc.settings = read_simulation_settings(root);
+  sc.settings = read_simulation_settings(root, sc.vehicle.actuators);
   const GliderModel model(sc.vehicle);
   const ConfigNode init = root.at("initial_state");
   sc.initial = read_initial_state(init, model);

@@ -77,9 +77,13 @@ Eigen::Vector3d newton_polish(const GliderModel& model, Map&& map, Eigen::Vector
   return y;
 }
 
-// Largest real part of the eigenvalues of d/dx of [phi, theta, v, w] at an equilibrium.
-// Yaw and position do not enter these derivatives and are left out (they are neutral).
-double max_real_eigenvalue(const GliderModel& model, const Vector12& x0, const Input& u) {
+// Largest real parts of the eigenvalues of d/dx of [phi, theta, v, w] at an equilibrium: of the
+// whole matrix, and of its longitudinal block [theta, v1, v3, w2]. Yaw and position do not enter
+// these derivatives and are left out (they are neutral).
+struct Eigenvalues {
+  double all, longitudinal;
+};
+Eigenvalues max_real_eigenvalues(const GliderModel& model, const Vector12& x0, const Input& u) {
   constexpr int kIdx[8] = {kPhi, kTheta, kV1, kV2, kV3, kW1, kW2, kW3};
   const double V = x0.segment<3>(kV1).norm();
   Eigen::Matrix<double, 8, 8> A;
@@ -93,8 +97,12 @@ double max_real_eigenvalue(const GliderModel& model, const Vector12& x0, const I
     model.derivative(xm, u, dm);
     for (int i = 0; i < 8; ++i) A(i, j) = (dp[kIdx[i]] - dm[kIdx[i]]) / (2.0 * h);
   }
-  const Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> es(A, false);
-  return es.eigenvalues().real().maxCoeff();
+  constexpr int kLon[4] = {1, 2, 4, 6};  // theta, v1, v3, w2 in kIdx
+  Eigen::Matrix4d L;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) L(i, j) = A(kLon[i], kLon[j]);
+  return {Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(A, false).eigenvalues().real().maxCoeff(),
+          Eigen::EigenSolver<Eigen::Matrix4d>(L, false).eigenvalues().real().maxCoeff()};
 }
 
 // Force balance for a trial alpha: speed and pitch of the straight glide that balances the
@@ -135,8 +143,11 @@ SteadyGlide make_glide(const GliderModel& model, double theta, double v1, double
   Vector12 d;
   model.derivative(x, u, d);
   g.residual = max_accel(d);
-  g.max_real_eigenvalue = max_real_eigenvalue(model, x, u);
-  g.stable = g.max_real_eigenvalue < 0.0;
+  const Eigenvalues ev = max_real_eigenvalues(model, x, u);
+  g.max_real_eigenvalue = ev.all;
+  g.stable = ev.all < 0.0;
+  g.max_real_eigenvalue_longitudinal = ev.longitudinal;
+  g.stable_longitudinal = ev.longitudinal < 0.0;
   return g;
 }
 
@@ -243,6 +254,7 @@ SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double
   // Stable first, then the smallest |alpha| (see the header).
   const auto best = std::min_element(found.begin(), found.end(), [](const SteadyGlide& a, const SteadyGlide& b) {
     if (a.stable != b.stable) return a.stable;
+    if (a.stable_longitudinal != b.stable_longitudinal) return a.stable_longitudinal;
     return std::abs(a.alpha) < std::abs(b.alpha);
   });
   SteadyGlideResult result;
@@ -339,6 +351,121 @@ SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_an
   SteadyGlideResult result;
   result.glide = make_glide(model, glide_angle + y[0], V * std::cos(y[0]), V * std::sin(y[0]), y[1], y[2]);
   return result;
+}
+
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// The state of a steady turn y = (V, alpha, beta, phi, theta, turn_rate) at O, psi = 0.
+Vector12 turn_state(const Vector6& y) {
+  const double V = y[0], a = y[1], b = y[2], phi = y[3], th = y[4], r = y[5];
+  Vector12 x = Vector12::Zero();
+  x[kPhi] = phi;
+  x[kTheta] = th;
+  x.segment<3>(kV1) = V * Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
+  x.segment<3>(kW1) = r * Eigen::Vector3d(-std::sin(th), std::sin(phi) * std::cos(th), std::cos(phi) * std::cos(th));
+  return x;
+}
+
+Vector6 turn_residual(const GliderModel& model, const Vector6& y, const Input& u) {
+  Vector12 d;
+  model.derivative(turn_state(y), u, d);
+  return d.tail<6>();
+}
+
+// Damped Newton iteration; returns the best iterate and its residual norm.
+double newton_turn(const GliderModel& model, const Input& u, Vector6& y) {
+  const Vector6 scale = (Vector6() << std::max(y[0], 1e-3), 1.0, 1.0, 1.0, 1.0, 1e-2).finished();
+  Vector6 r = turn_residual(model, y, u);
+  double best = r.cwiseAbs().maxCoeff();
+  for (int it = 0; it < 60 && best > 1e-15; ++it) {
+    Eigen::Matrix<double, 6, 6> J;
+    for (int j = 0; j < 6; ++j) {
+      const double h = 1e-7 * scale[j];
+      Vector6 yp = y, ym = y;
+      yp[j] += h;
+      ym[j] -= h;
+      J.col(j) = (turn_residual(model, yp, u) - turn_residual(model, ym, u)) / (2.0 * h);
+    }
+    const Vector6 step = J.fullPivLu().solve(-r);
+    if (!step.allFinite()) break;
+    bool improved = false;
+    for (double lambda = 1.0; lambda > 1e-4; lambda *= 0.5) {
+      const Vector6 y_new = y + lambda * step;
+      const Vector6 r_new = turn_residual(model, y_new, u);
+      const double n = r_new.cwiseAbs().maxCoeff();
+      if (n < best) {
+        y = y_new;
+        r = r_new;
+        best = n;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
+  }
+  return best;
+}
+
+}  // namespace
+
+Vector12 SteadyTurn::state(const Eigen::Vector3d& p_I, double psi) const {
+  Vector12 x = Vector12::Zero();
+  x.segment<3>(kX) = p_I;
+  x[kPhi] = phi;
+  x[kTheta] = theta;
+  x[kPsi] = psi;
+  x.segment<3>(kV1) = v_B;
+  x.segment<3>(kW1) = w_B;
+  return x;
+}
+
+double SteadyTurn::radius() const {
+  const Eigen::Vector3d v_I = rotation_ib(phi, theta, 0.0) * v_B;
+  return turn_rate == 0.0 ? std::numeric_limits<double>::infinity() : v_I.head<2>().norm() / std::abs(turn_rate);
+}
+
+SteadyTurnResult solve_steady_turn(const GliderModel& model, const Input& u, int steps) {
+  SteadyTurnResult out;
+  if (steps < 1) {
+    out.reason = "steps must be >= 1";
+    return out;
+  }
+  const SteadyGlideResult straight = solve_steady_glide(model, u.m0, u.rp1);
+  if (!straight) {
+    out.reason = "no straight glide to start from: " + straight.reason;
+    return out;
+  }
+  const SteadyGlide& g = *straight.glide;
+  Vector6 y;
+  y << g.V, g.alpha, 0.0, 0.0, g.theta, 0.0;
+  double residual = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    Input uk = u;
+    uk.delta = u.delta * k / steps;
+    uk.gamma = u.gamma * k / steps;
+    residual = newton_turn(model, uk, y);
+  }
+  const double tolerance = 1e-9 * std::max(1.0, g.V * g.V);
+  if (!(residual < tolerance) || !y.allFinite() || !(y[0] > 0.0) || !(std::abs(y[4]) < kHalfPi)) {
+    out.reason = fmt("Newton's method found no steady turn (residual %.3g)", residual);
+    return out;
+  }
+  SteadyTurn t;
+  t.V = y[0];
+  t.alpha = y[1];
+  t.beta = y[2];
+  t.phi = y[3];
+  t.theta = y[4];
+  t.turn_rate = y[5];
+  const Vector12 x = turn_state(y);
+  t.v_B = x.segment<3>(kV1);
+  t.w_B = x.segment<3>(kW1);
+  t.u = u;
+  t.residual = residual;
+  out.turn = t;
+  return out;
 }
 
 std::string check_within_limits(const SteadyGlide& g, const ActuatorLimits& limits) {

@@ -47,7 +47,7 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
 
   const ConfigNode sim = root.at("simulation");
   sim.allow_keys({"duration", "integration", "control_period", "control_rate", "actuator_limits"});
-  s.sim = read_simulation_settings(sim);
+  s.sim = read_simulation_settings(sim, s.vehicle.actuators);
   sim.finish();
   if (root.has("initial_v_body")) s.initial_v_B = root.get_vector3("initial_v_body");
 

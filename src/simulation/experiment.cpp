@@ -199,7 +199,7 @@ ExperimentStudy read_experiment_study(const ConfigNode& root) {
   e.model = load_vehicle_file(root.get_file("vehicle"));
   e.plant = e.model;
   if (root.has("plant")) e.plant = read_plant(root.at("plant"), e.model);
-  e.sim = read_simulation_settings(root);
+  e.sim = read_simulation_settings(root, e.model.actuators);
   if (root.has("feedback"))
     e.feedback = root.get_choice("feedback", {"estimate", "truth"}) == "truth" ? Feedback::kTruth : Feedback::kEstimate;
   if (root.has("initial_v_body")) e.initial_v_B = root.get_vector3("initial_v_body");

@@ -97,7 +97,7 @@ SimulationStudy read_simulation_study(const ConfigNode& root) {
   s.plant = s.vehicle;
   if (root.has("plant")) s.plant = read_plant(root.at("plant"), s.vehicle);
   const GliderModel model(s.vehicle);
-  s.run.sim = read_simulation_settings(root);
+  s.run.sim = read_simulation_settings(root, s.vehicle.actuators);
   const InitialCondition ic = read_initial_state(root.at("initial_state"), model);
   s.run.x0 = ic.x;
   s.run.u0 = ic.achieved;

@@ -115,7 +115,7 @@ TEST(ScenarioFile, LimitsNeedMinBelowMaxAndAPositiveRate) {
 TEST(ScenarioFile, ControlPeriodMustBeAWholeMultipleOfTheStep) {
   const ConfigNode n =
       ConfigNode::parse("duration: 10\nintegration: {method: rk4, step: 0.02}\ncontrol_period: 0.05\n", "c.yaml");
-  const ConfigError e = expect_config_error([&] { read_simulation_settings(n); });
+  const ConfigError e = expect_config_error([&] { read_simulation_settings(n, ActuatorLimits::paper()); });
   EXPECT_EQ(e.key_path(), "control_period");
   EXPECT_EQ(e.line(), 3);
 }
@@ -125,7 +125,7 @@ TEST(ScenarioFile, DurationMustBeAWholeNumberOfControlPeriods) {
   const ConfigNode n =
       ConfigNode::parse("duration: 10\nintegration: {method: rk4, step: 0.5}\ncontrol_period: 3\n", "d.yaml");
   // Then the duration is rejected
-  const ConfigError e = expect_config_error([&] { read_simulation_settings(n); });
+  const ConfigError e = expect_config_error([&] { read_simulation_settings(n, ActuatorLimits::paper()); });
   EXPECT_EQ(e.key_path(), "duration");
   EXPECT_EQ(e.line(), 1);
 }

@@ -1,46 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Actuator range and rate limits (paper Sec. 4.1) and the actuator maps of Sec. 5.1.
+// How the actuators move: toward the command within their range, rate limit and lag (the
+// limits are part of the vehicle, model/actuator_limits.h), and the actuator maps of Sec. 5.1.
 // The actuator itself holds no state: the achieved input lives in the simulation,
 // and actuator_step() moves it toward the command.
 #pragma once
 
+#include "glidetrack/model/actuator_limits.h"
 #include "glidetrack/model/state.h"
 #include "glidetrack/model/vehicle_params.h"
 
 namespace glidetrack {
 
-/// Range and slew-rate limit of one input channel.
-struct ChannelLimits {
-  double min = 0.0;   ///< lower bound (SI unit of the channel)
-  double max = 0.0;   ///< upper bound, > min
-  double rate = 0.0;  ///< maximum |d/dt| (unit per second), > 0
-};
-
-/// Limits of the three inputs.
-struct ActuatorLimits {
-  ChannelLimits m0;     ///< [kg], [kg/s]
-  ChannelLimits rp1;    ///< [m], [m/s]
-  ChannelLimits delta;  ///< [rad], [rad/s]
-
-  /// Sec. 4.1: m0 in [-27.9, 22.5] g at 1.72 g/s, rp1 in [-55.5, 44.5] mm at 12.5 mm/s,
-  /// delta in [-1.92, 1.92] rad at 1.05 rad/s.
-  static ActuatorLimits paper();
-};
-
-/// Throws std::invalid_argument unless every bound is finite, min < max and rate > 0.
-void validate(const ActuatorLimits& limits);
-
 /// Clamps a value into a channel's range.
 double clamp_to_range(const ChannelLimits& c, double value);
 
-/// Moves one channel from `achieved` toward `command` over dt: at most rate*dt, and never
-/// outside [min, max].
+/// Moves one channel from `achieved` toward `command` over dt: by the first-order lag's share
+/// 1 - exp(-dt / time_constant) of the way (all of it without a lag), at most rate*dt, and
+/// never outside [min, max]. An unused channel stays at 0.
 double channel_step(const ChannelLimits& c, double achieved, double command, double dt);
 
-/// channel_step for all three inputs.
+/// channel_step for every input.
 Input actuator_step(const ActuatorLimits& limits, const Input& achieved, const Input& command, double dt);
 
-/// Input clamped into the ranges (no rate limit).
+/// Input clamped into the ranges (no rate limit); unused channels are 0.
 Input clamp_to_range(const ActuatorLimits& limits, const Input& u);
 
 /// The safe input (docs/robot.md, "Failsafe"): positive buoyancy to surface -- m0 at its

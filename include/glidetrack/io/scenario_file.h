@@ -55,7 +55,7 @@ ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits
 /// exactly one of control_period [s] / control_rate [Hz], and the optional actuator_limits.
 /// The control period must be a whole multiple of the step and the duration a whole number
 /// of control periods. Other keys of `node` are left to the caller (and its finish()).
-SimulationSettings read_simulation_settings(const ConfigNode& node);
+SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators);
 
 /// Reads an `initial_state` map: either
 ///   steady_glide: {m0 [kg], rp1 [m]}, optional position [m] (default [0, 0, 0]), psi [rad] (default 0)

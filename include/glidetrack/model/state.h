@@ -38,11 +38,14 @@ enum StateIndex : int { kX = 0, kY, kZ, kPhi, kTheta, kPsi, kV1, kV2, kV3, kW1, 
 inline constexpr const char* kStateNames[12] = {"x",   "y",  "z",  "phi", "theta", "psi",
                                                 "v1",  "v2", "v3", "w1",  "w2",    "w3"};
 
-/// The three physical inputs (paper: u1 = m0, u2 = rp1, u3 = delta).
+/// The physical inputs (paper: u1 = m0, u2 = rp1, u3 = delta), and the rolling mass of gliders
+/// that turn by rolling their movable mass. A vehicle uses those its actuators have
+/// (model/vehicle_params.h); the others stay 0.
 struct Input {
   double m0 = 0.0;     ///< net negative buoyancy [kg]; > 0 sinks
-  double rp1 = 0.0;    ///< movable-mass position along body x [m]; > 0 forward, pitches nose down
+  double rp1 = 0.0;    ///< movable-mass shift along body x from its rest position [m]; > 0 forward, pitches nose down
   double delta = 0.0;  ///< tail angle about body z [rad]
+  double gamma = 0.0;  ///< roll of the movable mass about body x [rad]; > 0 turns its offset to port (-y)
 };
 
 }  // namespace glidetrack

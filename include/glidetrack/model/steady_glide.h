@@ -18,8 +18,9 @@
 //
 // Choice among several equilibria: every equilibrium found in range is classified by the
 // eigenvalues of the Jacobian of the attitude and velocity states [phi, theta, v1, v2, v3, w1,
-// w2, w3] (yaw and position are neutral). The solver returns a stable one if there is any, and
-// among equally classified ones the one with the smallest |alpha|: the stable glide is the one
+// w2, w3] (yaw and position are neutral), and of its longitudinal block. The solver returns a
+// stable one if there is any, else a longitudinally stable one, and among equally classified
+// ones the one with the smallest |alpha|: the stable glide is the one
 // an open-loop run settles into, and a small angle of attack is where the quadratic drag and
 // linear lift of Eq. (4) were fitted. n_equilibria reports how many were found. For the Table 1
 // parameters every (m0, rp1) on a 41 x 41 grid over the Sec. 4.1 ranges has at most one
@@ -31,7 +32,7 @@
 #include <optional>
 #include <string>
 
-#include "glidetrack/actuators/actuators.h"
+#include "glidetrack/model/actuator_limits.h"
 #include "glidetrack/model/glider_model.h"
 
 namespace glidetrack {
@@ -47,6 +48,10 @@ struct SteadyGlide {
   double residual = 0.0;     ///< max |v_dot| [m/s^2], |w_dot| [rad/s^2] of derivative() at the solution
   bool stable = false;       ///< all eigenvalues of the attitude/velocity Jacobian in the open left half plane
   double max_real_eigenvalue = 0.0;  ///< largest real part of those eigenvalues [1/s]
+  /// The same for the longitudinal block [theta, v1, v3, w2] alone: the motion in the vertical
+  /// plane, which a glider without lateral damping (ROGUE, SLOCUM-like) keeps when it starts there.
+  bool stable_longitudinal = false;
+  double max_real_eigenvalue_longitudinal = 0.0;  ///< [1/s]
   int n_equilibria = 1;      ///< equilibria found in |alpha| <= alpha_max (solve_steady_glide only)
 
   /// The equilibrium as a full state at position p_I [m, NED] and yaw psi [rad].
@@ -91,6 +96,37 @@ double steady_glide_alpha(const HydroCoefficients& c, double glide_angle, double
 /// The shallowest descending glide angle magnitude [rad] that some |alpha| <= alpha_max can hold:
 /// the glide at the best lift-to-drag ratio.
 double shallowest_glide_angle(const HydroCoefficients& c, double alpha_max);
+
+/// A steady turn, the spiral of a glider with its tail held or its movable mass rolled: body
+/// velocities and rates constant, the body turning about the vertical at psi_dot = turn_rate, so
+/// w_B = turn_rate R^T e_z and phi, theta stay put. A straight glide is the turn with turn_rate 0.
+struct SteadyTurn {
+  double V = 0.0;          ///< speed |v_B| [m/s]
+  double alpha = 0.0;      ///< angle of attack [rad]
+  double beta = 0.0;       ///< sideslip [rad]
+  double phi = 0.0;        ///< roll [rad]
+  double theta = 0.0;      ///< pitch [rad]
+  double turn_rate = 0.0;  ///< psi_dot [rad/s]; > 0 turns to starboard (NED)
+  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  ///< [m/s]
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< [rad/s]
+  Input u;                 ///< the inputs that hold it
+  double residual = 0.0;   ///< max |v_dot|, |w_dot| of derivative() at the solution
+  /// The turn as a full state at position p_I [m, NED] and yaw psi [rad].
+  Vector12 state(const Eigen::Vector3d& p_I = Eigen::Vector3d::Zero(), double psi = 0.0) const;
+  /// Radius of the circle the turn's horizontal path follows [m] (infinite for a straight glide).
+  double radius() const;
+};
+
+struct SteadyTurnResult {
+  std::optional<SteadyTurn> turn;
+  std::string reason;  ///< empty when turn is set
+  explicit operator bool() const { return turn.has_value(); }
+};
+
+/// The steady turn for the inputs u: Newton's method on the six body accelerations over
+/// (V, alpha, beta, phi, theta, turn_rate), from the straight glide of (u.m0, u.rp1), following
+/// the steering inputs (u.delta, u.gamma) from 0 to their values in `steps` equal steps.
+SteadyTurnResult solve_steady_turn(const GliderModel& model, const Input& u, int steps = 16);
 
 /// Empty if the glide's inputs lie within the ranges of `limits`, else a message naming the
 /// first input out of range with its value and range.

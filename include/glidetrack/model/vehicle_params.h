@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Vehicle parameters of the gliding robotic fish model (paper Sec. 2.1, Table 1).
+// Vehicle parameters: the gliding robotic fish of the paper (Sec. 2.1, Table 1) or any glider
+// described as a rigid body with its movable mass, ballast and added-mass matrix (docs/vehicles.md).
 // All values in SI units; angles in rad. Moment coefficients carry a length (m or
-// m/rad), so every hydrodynamic moment is 0.5*rho*V^2*S*C.
+// m/rad), so every hydrodynamic moment is 0.5*rho*V^2*S*C; a file may give them in the
+// dimensional form K*V^2 of Leonard & Graver instead, read as C = 2 K / (rho S).
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
+
+#include "glidetrack/model/actuator_limits.h"
 
 namespace glidetrack {
 
@@ -35,7 +40,48 @@ struct ActuatorMap {
   double rp1_s = 0.0;  ///< movable-mass scale [m]
 };
 
-/// Rigid-body, added-mass and environment parameters (Table 1).
+/// How a vehicle's masses are described.
+enum class MassModel {
+  /// The paper's Eq. (2): M = diag(m1, m2, m3) and J = diag(J1, J2, J3) with the added mass in
+  /// them, the movable mass m_bar at (rp1, 0, 0), m_w at (0, 0, r_w3) and the net buoyancy m0 at O.
+  kLumped,
+  /// A rigid hull with its centre of mass and inertia, a movable mass that shifts along body x
+  /// and may roll about it, ballast, buoyancy at the centre of buoyancy, and the full added-mass
+  /// matrix (Leonard & Graver 2001; the vehicles of OpenMAUVe).
+  kRigidBody,
+};
+
+/// The added-mass matrix M_A of a body symmetric about its x-z plane, with the positive
+/// convention (M_A = diag(X_udot, Y_vdot, Z_wdot, K_pdot, M_qdot, N_rdot) plus the couplings).
+struct AddedMass {
+  double X_udot = 0.0, Y_vdot = 0.0, Z_wdot = 0.0;  ///< [kg], >= 0
+  double K_pdot = 0.0, M_qdot = 0.0, N_rdot = 0.0;  ///< [kg m^2], >= 0
+  double Y_rdot = 0.0;  ///< sway-yaw coupling = N_vdot [kg m]
+  double Z_qdot = 0.0;  ///< heave-pitch coupling = M_wdot [kg m]
+  /// The 6x6 matrix, rows and columns (u, v, w, p, q, r).
+  Eigen::Matrix<double, 6, 6> matrix() const;
+};
+
+/// The rigid-body description (MassModel::kRigidBody). Positions are of the body frame,
+/// origin O (where the hydrodynamic loads act), x forward, y right, z down.
+struct RigidBodyParams {
+  double hull_mass = 0.0;                                         ///< m_h [kg], > 0
+  Eigen::Vector3d hull_com = Eigen::Vector3d::Zero();             ///< r_g [m]
+  Eigen::Vector3d hull_inertia = Eigen::Vector3d::Zero();         ///< principal moments about r_g [kg m^2], > 0
+  double volume = 0.0;                                            ///< displaced volume [m^3], > 0
+  Eigen::Vector3d centre_of_buoyancy = Eigen::Vector3d::Zero();   ///< r_b [m]
+  double movable_mass = 0.0;                                      ///< m_p [kg], > 0
+  Eigen::Vector3d movable_rest = Eigen::Vector3d::Zero();         ///< r_mov at rp1 = 0 and gamma = 0 [m]
+  Eigen::Vector3d movable_inertia = Eigen::Vector3d::Zero();      ///< about its own centre at gamma = 0 [kg m^2], >= 0
+  Eigen::Vector3d ballast_position = Eigen::Vector3d::Zero();     ///< where the ballast's mass sits [m]
+  AddedMass added_mass;
+  /// Rotational damping besides the V^2 terms of Eq. (4): the moment -(linear_i w_i +
+  /// quadratic_i |w_i| w_i) about body axis i [N m s/rad, N m s^2/rad^2], each >= 0.
+  Eigen::Vector3d damping_linear = Eigen::Vector3d::Zero();
+  Eigen::Vector3d damping_quadratic = Eigen::Vector3d::Zero();
+};
+
+/// Rigid-body, added-mass and environment parameters (Table 1), and the vehicle's actuators.
 struct VehicleParams {
   std::string name;       ///< free-text vehicle name
   double m1 = 0.0, m2 = 0.0, m3 = 0.0;  ///< diagonal of M incl. added mass [kg], > 0
@@ -48,9 +94,19 @@ struct VehicleParams {
   double S = 0.0;         ///< reference area [m^2], > 0
   HydroCoefficients hydro;
   ActuatorMap actuator_map;
+  MassModel mass_model = MassModel::kLumped;
+  RigidBodyParams rigid;  ///< kRigidBody only
+  /// The actuators the vehicle has, with their ranges, rate limits and lags: a studies' limits
+  /// unless it sets its own.
+  ActuatorLimits actuators = ActuatorLimits::paper();
+  double length = 0.0;  ///< hull length [m], > 0 in a vehicle file; the scale of its figures and references
+  std::string source;   ///< where the numbers come from (free text)
+
+  /// Net buoyancy with no ballast beyond the reference: m_h + m_p - rho V [kg] (kRigidBody; 0 for kLumped).
+  double dry_net_buoyancy() const;
 };
 
-/// The Table 1 parameters of the Miniglider, for use in code and tests.
+/// The Table 1 parameters of the Miniglider, with the Sec. 4.1 actuators, for use in code and tests.
 /// The same values are stored in config/vehicles/miniglider.yaml.
 VehicleParams miniglider_params();
 
