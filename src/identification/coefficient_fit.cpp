@@ -3,11 +3,11 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -55,12 +55,6 @@ const CoefficientSpec kCoefficients[kFittedCoefficients] = {
     {"C_MY_beta", "C_MY^beta", "m/rad", 5, "beta", &HydroCoefficients::C_MY_beta, beta},
     {"C_MY_delta", "C_MY^delta", "m/rad", 5, "delta", &HydroCoefficients::C_MY_delta, delta},
 };
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -161,8 +155,8 @@ VehicleParams with_fitted_coefficients(const VehicleParams& vehicle, const Coeff
 std::string coefficient_fit_report(const CoefficientFit& fit, const std::string& source, double rho, double S) {
   std::ostringstream o;
   o << "# Hydrodynamic coefficient fit (Eq. 20)\n\n";
-  o << "Table: `" << source << "`, " << fit.residuals[0].rows << " rows. Density rho = " << fmt("%.6g", rho)
-    << " kg/m^3, reference area S = " << fmt("%.6g", S) << " m^2.\n\n";
+  o << "Table: `" << source << "`, " << fit.residuals[0].rows << " rows. Density rho = " << significant(rho, 6)
+    << " kg/m^3, reference area S = " << significant(S, 6) << " m^2.\n\n";
   o << "Each load of Eq. (4) is fitted by ordinary least squares in load units (N, N m). "
        "The standard error of a coefficient is sqrt(s^2 [(X^T X)^-1]_jj), with s^2 the residual "
        "variance of its load's fit.\n\n";
@@ -170,16 +164,16 @@ std::string coefficient_fit_report(const CoefficientFit& fit, const std::string&
   o << "|---|---|---|---|---|---|\n";
   for (const CoefficientEstimate& e : fit.estimates) {
     const double rel = e.value != 0.0 ? e.std_error / std::abs(e.value) : INFINITY;
-    o << "| " << e.symbol << " | " << e.unit << " | " << e.load << " | " << fmt("%.10g", e.value) << " | "
-      << fmt("%.3g", e.std_error) << " | " << fmt("%.3g", rel) << " |\n";
+    o << "| " << e.symbol << " | " << e.unit << " | " << e.load << " | " << significant(e.value, 10) << " | "
+      << significant(e.std_error, 3) << " | " << significant(rel, 3) << " |\n";
   }
   o << "\n## Residuals\n\n";
   o << "| load | unit | rows | coefficients | RMS | max abs | s | R^2 |\n";
   o << "|---|---|---|---|---|---|---|---|\n";
   for (const LoadFitResidual& r : fit.residuals) {
-    o << "| " << r.load << " | " << r.unit << " | " << r.rows << " | " << r.parameters << " | "
-      << fmt("%.4g", r.rms) << " | " << fmt("%.4g", r.max_abs) << " | " << fmt("%.4g", r.sigma) << " | "
-      << fmt("%.8f", r.r_squared) << " |\n";
+    o << "| " << r.load << " | " << r.unit << " | " << r.rows << " | " << r.parameters << " | " << significant(r.rms, 4)
+      << " | " << significant(r.max_abs, 4) << " | " << significant(r.sigma, 4) << " | " << fixed(r.r_squared, 8)
+      << " |\n";
   }
   o << "\n## Not fitted: K_q1, K_q2, K_q3\n\n"
        "The damping coefficients K_q1..3 of Eq. (4) multiply the body rates omega_1..3. A static "
@@ -191,12 +185,10 @@ std::string coefficient_fit_report(const CoefficientFit& fit, const std::string&
 
 void write_coefficient_csv(const CoefficientFit& fit, const std::string& path) {
   std::string text = "name,symbol,unit,load,value,std_error\n";
-  char buf[512];
-  for (const CoefficientEstimate& e : fit.estimates) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%.17g,%.17g\n", e.name.c_str(), e.symbol.c_str(), e.unit.c_str(),
-                  e.load.c_str(), e.value, e.std_error);
-    text += buf;
-  }
+  // Values to 17 digits, which read back exactly.
+  for (const CoefficientEstimate& e : fit.estimates)
+    text += e.name + "," + e.symbol + "," + e.unit + "," + e.load + "," + significant(e.value, 17, kInMessage) + "," +
+            significant(e.std_error, 17, kInMessage) + "\n";
   write_text_file(path, text);
 }
 

@@ -5,16 +5,11 @@
 #include <cmath>
 
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
 namespace {
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
 
 // Value and slope at tau = 0 of the least-squares polynomial of the given degree through (tau_i, y_i).
 void polynomial_at_start(const std::vector<double>& tau, const std::vector<double>& y, int degree, double& value,
@@ -74,7 +69,8 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
     const double v = table.rows[r][static_cast<std::size_t>(c)];
     if (!std::isfinite(v))
       throw DataError(csv_location(source, table.line_of(r), table.header[static_cast<std::size_t>(c)]) +
-                      ": value is not finite (" + fmt(v) + "); remove or fill rows with missing data");
+                      ": value is not finite (" + significant(v, 9, kInMessage) +
+                      "); remove or fill rows with missing data");
     return v;
   };
   for (std::size_t r = 0; r < n; ++r) {
@@ -85,15 +81,16 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
     log.x[r] = x;
     log.u[r] = {finite(r, cu[0]), finite(r, cu[1]), finite(r, cu[2])};
     if (r > 0 && !(log.t[r] > log.t[r - 1]))
-      throw DataError(csv_location(source, table.line_of(r), "t") + ": time " + fmt(log.t[r]) +
-                      " s does not increase past the previous row's " + fmt(log.t[r - 1]) + " s");
+      throw DataError(csv_location(source, table.line_of(r), "t") + ": time " + significant(log.t[r], 9, kInMessage) +
+                      " s does not increase past the previous row's " + significant(log.t[r - 1], 9, kInMessage) +
+                      " s");
   }
   log.sample_period = (log.t.back() - log.t.front()) / static_cast<double>(n - 1);
   for (std::size_t r = 1; r < n; ++r) {
     const double step = log.t[r] - log.t[r - 1];
     if (std::abs(step - log.sample_period) > kSampleJitterTolerance * log.sample_period)
-      throw DataError(csv_location(source, table.line_of(r), "t") + ": step " + fmt(step) +
-                      " s differs from the mean step " + fmt(log.sample_period) +
+      throw DataError(csv_location(source, table.line_of(r), "t") + ": step " + significant(step, 9, kInMessage) +
+                      " s differs from the mean step " + significant(log.sample_period, 9, kInMessage) +
                       " s by more than 1 %; resample the log to a uniform rate");
   }
   return log;

@@ -3,21 +3,15 @@
 
 #include <cmath>
 #include <limits>
-#include <cstdio>
 #include <set>
 
 #include "glidetrack/identification/parameter_choice.h"
 #include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
 namespace {
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
 
 // An optional integer in [lo, hi], range-checked before any narrowing to int.
 long read_int(const ConfigNode& node, const std::string& key, long fallback, long lo, long hi) {
@@ -57,15 +51,18 @@ std::vector<ParameterChoice> read_parameters(const ConfigNode& node, const Vehic
     c.max = p.get_double("max");
     p.finish();
     if (!(c.min < c.max))
-      p.fail("expected a range whose min is below its max, got min = " + num(c.min) + ", max = " + num(c.max));
+      p.fail("expected a range whose min is below its max, got min = " + significant(c.min, 9, kInMessage) +
+             ", max = " + significant(c.max, 9, kInMessage));
     const VehicleParameterInfo& info = identifiable_parameters()[static_cast<std::size_t>(c.index)];
     if (info.must_be_positive && !(c.min > 0.0))
-      p.at("min").fail(std::string("expected min > 0: ") + name + " must stay positive, got " + num(c.min));
-    if (name == "m_w" && c.min < 0.0) p.at("min").fail("expected min >= 0: m_w cannot be negative, got " + num(c.min));
+      p.at("min").fail(std::string("expected min > 0: ") + name + " must stay positive, got " +
+                       significant(c.min, 9, kInMessage));
+    if (name == "m_w" && c.min < 0.0)
+      p.at("min").fail("expected min >= 0: m_w cannot be negative, got " + significant(c.min, 9, kInMessage));
     const double v = vehicle_parameter(start, c.index);
     if (!(v >= c.min && v <= c.max))
-      p.fail("expected a range that contains the start value " + num(v) + " of " + vehicle_file + ", got [" +
-             num(c.min) + ", " + num(c.max) + "]");
+      p.fail("expected a range that contains the start value " + significant(v, 9, kInMessage) + " of " + vehicle_file +
+             ", got [" + significant(c.min, 9, kInMessage) + ", " + significant(c.max, 9, kInMessage) + "]");
     out.push_back(c);
   }
   if (out.empty()) node.fail("expected at least one parameter to identify, got none");

@@ -2,7 +2,6 @@
 #include "glidetrack/identification/identification_report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,18 +11,16 @@
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
 namespace {
 
-
-std::string fmt(const char* f, double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+// A percentage of the tables, "12.34 %" or "+1.25 %"; a value that is not finite reads alone ("inf", "n/a").
+std::string percent(double v, bool with_sign) {
+  const std::string number = with_sign ? signed_fixed(v, 2) : fixed(v, 2);
+  return std::isfinite(v) ? number + " %" : number;
 }
 
 const char* verdict(const ParameterIdentifiability& p) {
@@ -36,7 +33,7 @@ std::string partner(const IdentificationResult& r, const ParameterIdentifiabilit
   if (p.most_correlated < 0) return "-";
   const std::string& name = r.parameters[static_cast<std::size_t>(p.most_correlated)].choice.name;
   if (std::isnan(p.max_correlation)) return name + " (exact trade-off)";
-  return name + " (" + fmt("%+.2f", p.max_correlation) + ")";
+  return name + " (" + signed_fixed(p.max_correlation, 2) + ")";
 }
 
 int weighted_groups(const CostWeights& w) {
@@ -59,15 +56,15 @@ std::string identification_report(const std::string& config_file, const Identifi
   int fit = 0, hold = 0;
   for (const NamedLog& l : problem.logs) (l.holdout ? hold : fit)++;
   o << "Particle swarm: " << problem.pso.particles << " particles, " << r.pso.history.back().iteration
-    << " iterations (stopped on " << r.pso.stop_reason << "), " << r.pso.evaluations << " cost evaluations over "
-    << fit << " fitted log(s); " << hold << " held-out log(s). Seed " << problem.pso.seed << ". Wall time "
-    << fmt("%.1f", wall_time_s) << " s.\n\n";
+    << " iterations (stopped on " << r.pso.stop_reason << "), " << r.pso.evaluations << " cost evaluations over " << fit
+    << " fitted log(s); " << hold << " held-out log(s). Seed " << problem.pso.seed << ". Wall time "
+    << fixed(wall_time_s, 1) << " s.\n\n";
   o << "Levenberg-Marquardt polish of the swarm's best point: " << r.refinement.iterations << " iteration(s), "
     << r.refinement.accepted_steps << " step(s) kept.\n\n";
   o << "Cost J over the fitted logs (mean weighted squared error per sample, after each log's initial-pose "
        "estimate): start "
-    << fmt("%.6g", r.cost_start) << ", swarm's best " << fmt("%.6g", r.cost_swarm) << ", identified "
-    << fmt("%.6g", r.cost_identified);
+    << significant(r.cost_start, 6) << ", swarm's best " << significant(r.cost_swarm, 6) << ", identified "
+    << significant(r.cost_identified, 6);
   std::vector<double> truth_cost;
   if (truth) {
     std::vector<FlightLog> fit_logs;
@@ -77,7 +74,7 @@ std::string identification_report(const std::string& config_file, const Identifi
       if (!l.holdout) fit_logs.push_back(l.log);
     }
     const TrajectoryCost cost(fit_logs, problem.weights, problem.replay);
-    o << ", truth vehicle " << fmt("%.6g", cost(*truth));
+    o << ", truth vehicle " << significant(cost(*truth), 6);
   }
   o << ". With weights 1/sigma^2 of the sensor noise, residuals that are pure noise give J of about "
     << 3 * weighted_groups(problem.weights) << " (3 per weighted group).\n\n";
@@ -85,8 +82,8 @@ std::string identification_report(const std::string& config_file, const Identifi
   o << "## Parameters\n\n";
   o << "| parameter | unit | start | swarm | identified | min | max |";
   if (truth) o << " truth | error |";
-  o << " std. error | relative | if others known | dJ at -" << fmt("%.0f", 100 * is.sensitivity_change) << " % | dJ at +"
-    << fmt("%.0f", 100 * is.sensitivity_change) << " % | most correlated with | verdict |\n";
+  o << " std. error | relative | if others known | dJ at -" << fixed(100 * is.sensitivity_change, 0) << " % | dJ at +"
+    << fixed(100 * is.sensitivity_change, 0) << " % | most correlated with | verdict |\n";
   o << "|---|---|---|---|---|---|---|";
   if (truth) o << "---|---|";
   o << "---|---|---|---|---|---|---|\n";
@@ -94,28 +91,28 @@ std::string identification_report(const std::string& config_file, const Identifi
   for (const ParameterResult& p : r.parameters) {
     const ParameterIdentifiability& id = p.identifiability;
     well += id.well_determined;
-    o << "| " << p.choice.name << " | " << p.unit << " | " << fmt("%.6g", p.start) << " | " << fmt("%.6g", p.swarm)
-      << " | " << fmt("%.6g", p.identified)
-      << " | " << fmt("%.6g", p.choice.min) << " | " << fmt("%.6g", p.choice.max) << " |";
+    o << "| " << p.choice.name << " | " << p.unit << " | " << significant(p.start, 6) << " | "
+      << significant(p.swarm, 6) << " | " << significant(p.identified, 6) << " | " << significant(p.choice.min, 6)
+      << " | " << significant(p.choice.max, 6) << " |";
     if (truth) {
       const double t = vehicle_parameter(*truth, p.choice.index);
-      o << " " << fmt("%.6g", t) << " | " << (t != 0.0 ? fmt("%+.2f %%", 100.0 * (p.identified - t) / std::abs(t)) : "n/a")
-        << " |";
+      o << " " << significant(t, 6) << " | "
+        << (t != 0.0 ? percent(100.0 * (p.identified - t) / std::abs(t), true) : "n/a") << " |";
     }
-    o << " " << fmt("%.3g", id.std_error) << " | " << fmt("%.2f %%", 100.0 * id.relative_std_error) << " | "
-      << fmt("%.3g", id.conditional_std_error) << " | " << fmt("%.4g", id.cost_minus) << " | "
-      << fmt("%.4g", id.cost_plus) << " | " << partner(r, id) << " | " << verdict(id) << " |\n";
+    o << " " << significant(id.std_error, 3) << " | " << percent(100.0 * id.relative_std_error, false) << " | "
+      << significant(id.conditional_std_error, 3) << " | " << significant(id.cost_minus, 4) << " | "
+      << significant(id.cost_plus, 4) << " | " << partner(r, id) << " | " << verdict(id) << " |\n";
   }
   o << "\n" << well << " of " << r.parameters.size() << " parameters are well determined.\n\n";
   o << "How to read the table (docs/identification.md): *std. error* is the marginal standard error from the "
        "Gauss-Newton information matrix of the weighted residuals at the identified vehicle, scaled by the "
        "residual variance s^2 = "
-    << fmt("%.4g", r.identifiability.residual_variance)
+    << significant(r.identifiability.residual_variance, 4)
     << "; it accounts for every other chosen parameter being estimated as well. *If others known* is the "
        "error with all other parameters fixed: a large ratio between the two means the logs see the parameter "
        "but cannot tell it apart from its most correlated partner. A parameter is **well determined** when its "
        "relative standard error is at most "
-    << fmt("%.3g", 100.0 * is.well_determined_rel_se)
+    << significant(100.0 * is.well_determined_rel_se, 3)
     << " %. *Not identifiable* means a direction of zero curvature of the cost (an exact trade-off). *dJ* "
        "is the change of J when the parameter alone is moved by the stated fraction. The information matrix has "
        "rank "
@@ -132,26 +129,27 @@ std::string identification_report(const std::string& config_file, const Identifi
     << " RMS position start [m] | RMS position identified [m] | RMS attitude start [deg] | RMS attitude identified "
        "[deg] | RMS rate start [rad/s] | RMS rate identified [rad/s] |\n";
   o << "|---|---|---|---|---|" << (truth ? "---|" : "") << "---|---|---|---|---|---|\n";
-  const auto rms = [](const ReplayErrors& e, double value, const char* f, double unit) {
+  const auto rms = [](const ReplayErrors& e, double value, int decimals, double unit) {
     if (e.samples == 0) return std::string("n/a (no replay)");
-    return fmt(f, unit * value) + (e.diverged ? " (diverged)" : "");
+    return fixed(unit * value, decimals) + (e.diverged ? " (diverged)" : "");
   };
   for (std::size_t i = 0; i < r.logs.size(); ++i) {
     const LogResult& l = r.logs[i];
     o << "| " << l.name << " | " << (l.holdout ? "held out" : "fitted") << " | " << l.samples << " | "
-      << fmt("%.4g", l.cost_start) << " | " << fmt("%.4g", l.cost_identified) << " | ";
-    if (truth) o << fmt("%.4g", truth_cost[i]) << " | ";
-    o << rms(l.errors_start, l.errors_start.position, "%.4f", 1.0) << " | "
-      << rms(l.errors_identified, l.errors_identified.position, "%.4f", 1.0) << " | "
-      << rms(l.errors_start, l.errors_start.orientation, "%.3f", kDegPerRad) << " | "
-      << rms(l.errors_identified, l.errors_identified.orientation, "%.3f", kDegPerRad) << " | "
-      << rms(l.errors_start, l.errors_start.angular_velocity, "%.4f", 1.0) << " | "
-      << rms(l.errors_identified, l.errors_identified.angular_velocity, "%.4f", 1.0) << " |\n";
+      << significant(l.cost_start, 4) << " | " << significant(l.cost_identified, 4) << " | ";
+    if (truth) o << significant(truth_cost[i], 4) << " | ";
+    o << rms(l.errors_start, l.errors_start.position, 4, 1.0) << " | "
+      << rms(l.errors_identified, l.errors_identified.position, 4, 1.0) << " | "
+      << rms(l.errors_start, l.errors_start.orientation, 3, kDegPerRad) << " | "
+      << rms(l.errors_identified, l.errors_identified.orientation, 3, kDegPerRad) << " | "
+      << rms(l.errors_start, l.errors_start.angular_velocity, 4, 1.0) << " | "
+      << rms(l.errors_identified, l.errors_identified.angular_velocity, 4, 1.0) << " |\n";
   }
   o << "\nRMS errors are per axis, over every sample of the log, after the log's initial-pose estimate. "
        "*Diverged* or *no replay*: the replay turned non-finite, or the vehicle has no steady glide for the "
        "log's initial inputs (replay.initial_state: steady_glide); the cost then counts "
-    << fmt("%.0g", kDivergedSampleCost) << " per sample not reached. Plots: `convergence.png` (best and median cost "
+    << significant(kDivergedSampleCost, 1)
+    << " per sample not reached. Plots: `convergence.png` (best and median cost "
        "against iteration) and `overlay_<log>.png` (measured and simulated states), made by "
        "`scripts/plot_identification.py`.\n";
   return o.str();
@@ -170,18 +168,17 @@ void write_identification_outputs(const std::string& dir, const std::string& con
   write_text_file(path("report.md"), identification_report(config_file, problem, r, truth, wall_time_s));
   {
     std::string out = std::string(parameters_csv_header()) + "\n";
-    char buf[1024];
+    // Numbers to 17 digits, which read back exactly; a missing truth is "nan".
+    const auto cell = [](double v) { return significant(v, 17, kInMessage) + ","; };
     for (const ParameterResult& p : r.parameters) {
       const ParameterIdentifiability& id = p.identifiability;
       const double t = truth ? vehicle_parameter(*truth, p.choice.index) : std::nan("");
       const std::string partner_name =
           id.most_correlated >= 0 ? r.parameters[static_cast<std::size_t>(id.most_correlated)].choice.name : "";
-      std::snprintf(buf, sizeof buf,
-                    "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%d\n",
-                    p.choice.name.c_str(), p.unit.c_str(), p.start, p.swarm, p.identified, p.choice.min, p.choice.max, t,
-                    id.std_error, id.relative_std_error, id.conditional_std_error, id.cost_minus, id.cost_plus,
-                    partner_name.c_str(), id.max_correlation, id.well_determined ? 1 : 0);
-      out += buf;
+      out += p.choice.name + "," + p.unit + "," + cell(p.start) + cell(p.swarm) + cell(p.identified) +
+             cell(p.choice.min) + cell(p.choice.max) + cell(t) + cell(id.std_error) + cell(id.relative_std_error) +
+             cell(id.conditional_std_error) + cell(id.cost_minus) + cell(id.cost_plus) + partner_name + "," +
+             cell(id.max_correlation) + (id.well_determined ? "1" : "0") + "\n";
     }
     write_text_file(path("parameters.csv"), out);
   }

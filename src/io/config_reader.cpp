@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <algorithm>
 #include <filesystem>
@@ -20,6 +19,7 @@
 
 #include "glidetrack/io/input_files.h"
 #include "glidetrack/io/spelling.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -92,22 +92,6 @@ bool is_decimal_number(const std::string& s) {
     if (digits() == 0) return false;
   }
   return i == n;
-}
-
-std::string shortest_decimal(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
-  char buf[32];
-  // Whole numbers below 1e7 read best as they are: "700", "100000", not "7e+02".
-  if (v == std::floor(v) && std::abs(v) < 1e7) {
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return buf;
-  }
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) return buf;
-  }
-  return buf;
 }
 
 ConfigError::ConfigError(std::string file, int line, std::string key_path, std::string what)

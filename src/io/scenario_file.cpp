@@ -2,7 +2,6 @@
 #include "glidetrack/io/scenario_file.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -18,12 +18,6 @@ namespace {
 constexpr double kHalfPi = kPi / 2;
 constexpr const char* kSettingsKeys[] = {"duration", "integration", "control_period", "control_rate",
                                          "actuator_limits"};
-
-std::string num(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.6g", v);
-  return s;
-}
 
 ChannelLimits read_channel(const ConfigNode& node, const ChannelLimits& base, const char* unit) {
   if (!node.is_map()) node.fail("expected a map {min, max, rate}, got " + node.describe());
@@ -34,7 +28,8 @@ ChannelLimits read_channel(const ConfigNode& node, const ChannelLimits& base, co
   if (node.has("rate")) c.rate = node.get_positive("rate");
   if (!(c.min < c.max)) {
     const ConfigNode& at = node.has("max") ? node.at("max") : node.at("min");
-    at.fail("expected min < max, got min = " + num(c.min) + " " + unit + ", max = " + num(c.max) + " " + unit);
+    at.fail("expected min < max, got min = " + significant(c.min, 6, kInMessage) + " " + unit +
+            ", max = " + significant(c.max, 6, kInMessage) + " " + unit);
   }
   node.finish();
   return c;
@@ -44,8 +39,9 @@ ChannelLimits read_channel(const ConfigNode& node, const ChannelLimits& base, co
 void require_in_range(const ConfigNode& at, double v, const ChannelLimits& c, const char* channel,
                       const char* unit) {
   if (v < c.min || v > c.max)
-    at.fail(std::string("expected a value within the ") + channel + " actuator range [" + num(c.min) + ", " +
-            num(c.max) + "] " + unit + ", got " + at.describe());
+    at.fail(std::string("expected a value within the ") + channel + " actuator range [" +
+            significant(c.min, 6, kInMessage) + ", " + significant(c.max, 6, kInMessage) + "] " + unit + ", got " +
+            at.describe());
 }
 
 }  // namespace
@@ -87,7 +83,7 @@ SimulationSettings read_simulation_settings(const ConfigNode& node) {
   integ.finish();
   if (s.dt > s.duration) {
     const ConfigNode step = integ.at("step");
-    step.fail("expected a step <= duration = " + num(s.duration) + " s, got " + step.describe());
+    step.fail("expected a step <= duration = " + significant(s.duration, 6, kInMessage) + " s, got " + step.describe());
   }
 
   const bool has_period = node.has("control_period");
@@ -109,25 +105,30 @@ SimulationSettings read_simulation_settings(const ConfigNode& node) {
   const double ratio = s.control_period / s.dt;
   if (!(ratio <= kMaxSubstepsPerControl + 0.5)) {
     const ConfigNode step = integ.at("step");
-    step.fail("expected a step of at least control period / " + num(kMaxSubstepsPerControl) + " = " +
-              num(s.control_period / kMaxSubstepsPerControl) + " s (at most " + num(kMaxSubstepsPerControl) +
-              " steps per control period), got " + step.describe());
+    step.fail("expected a step of at least control period / " + significant(kMaxSubstepsPerControl, 6, kInMessage) +
+              " = " + significant(s.control_period / kMaxSubstepsPerControl, 6, kInMessage) + " s (at most " +
+              significant(kMaxSubstepsPerControl, 6, kInMessage) + " steps per control period), got " +
+              step.describe());
   }
   const double whole = std::round(ratio);
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio)
-    ctrl.fail("expected a control period that is a whole multiple of integration.step = " + num(s.dt) +
-              " s, got a period of " + num(s.control_period) + " s");
+    ctrl.fail(
+        "expected a control period that is a whole multiple of integration.step = " + significant(s.dt, 6, kInMessage) +
+        " s, got a period of " + significant(s.control_period, 6, kInMessage) + " s");
   if (s.control_period > s.duration)
-    ctrl.fail("expected a control period <= duration = " + num(s.duration) + " s, got " + num(s.control_period) + " s");
+    ctrl.fail("expected a control period <= duration = " + significant(s.duration, 6, kInMessage) + " s, got " +
+              significant(s.control_period, 6, kInMessage) + " s");
   // The log ends exactly at `duration` only if the run is a whole number of control periods.
   const double periods = s.duration / s.control_period;
   if (!(periods <= kMaxControlPeriods + 0.5))
-    node.at("duration").fail("expected at most " + num(kMaxControlPeriods) + " control periods (duration <= " +
-                             num(kMaxControlPeriods * s.control_period) + " s), got " + node.at("duration").describe() +
-                             " s");
+    node.at("duration")
+        .fail("expected at most " + significant(kMaxControlPeriods, 6, kInMessage) +
+              " control periods (duration <= " + significant(kMaxControlPeriods * s.control_period, 6, kInMessage) +
+              " s), got " + node.at("duration").describe() + " s");
   if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
-    node.at("duration").fail("expected a whole number of control periods (" + num(s.control_period) + " s), got " +
-                             node.at("duration").describe() + " s");
+    node.at("duration")
+        .fail("expected a whole number of control periods (" + significant(s.control_period, 6, kInMessage) +
+              " s), got " + node.at("duration").describe() + " s");
 
   if (node.has("actuator_limits")) s.limits = read_actuator_limits(node.at("actuator_limits"));
   // Every condition of validate() is checked above at its key; this keeps the two in step.
@@ -193,8 +194,9 @@ std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node) {
     row.t = r.get_double("t");
     if (i == 0 && row.t != 0.0) r.at("t").fail("expected 0 (the schedule starts at t = 0), got " + r.at("t").describe());
     if (i > 0 && !(row.t > out.back().t))
-      r.at("t").fail("expected a time greater than " + rows[i - 1].path() + ".t = " + num(out.back().t) +
-                     " s (times strictly increase), got " + r.at("t").describe());
+      r.at("t").fail("expected a time greater than " + rows[i - 1].path() +
+                     ".t = " + significant(out.back().t, 6, kInMessage) + " s (times strictly increase), got " +
+                     r.at("t").describe());
     row.u.m0 = r.get_double("m0");
     row.u.rp1 = r.get_double("rp1");
     row.u.delta = r.get_double("delta");
@@ -237,8 +239,8 @@ Scenario read_scenario(const ConfigNode& root) {
   const std::vector<ConfigNode> rows = root.at("inputs").elements();
   for (std::size_t i = 0; i < sc.inputs.size(); ++i) {
     if (sc.inputs[i].t > sc.settings.duration)
-      rows[i].at("t").fail("expected a time <= duration = " + num(sc.settings.duration) + " s, got " +
-                           rows[i].at("t").describe());
+      rows[i].at("t").fail("expected a time <= duration = " + significant(sc.settings.duration, 6, kInMessage) +
+                           " s, got " + rows[i].at("t").describe());
   }
   return sc;
 }

@@ -2,9 +2,9 @@
 #include "glidetrack/io/vehicle_file.h"
 
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/util/format.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <vector>
@@ -63,15 +63,6 @@ const Field kFields[] = {
 #undef GT_FIELD
 
 const char* const kSections[] = {"mass", "inertia", "environment", "hydrodynamics", "actuator_map"};
-
-std::string shortest_repr(double v) {
-  char s[40];
-  for (int p = 15; p <= 17; ++p) {
-    std::snprintf(s, sizeof s, "%.*g", p, v);
-    if (std::strtod(s, nullptr) == v) break;
-  }
-  return s;
-}
 
 std::string quoted(const std::string& text) {
   std::string q = "\"";
@@ -143,7 +134,8 @@ std::string vehicle_file_text(const VehicleParams& p) {
     out += std::string(section) + ":\n";
     for (const Field& f : kFields) {
       if (std::string(f.section) != section) continue;
-      std::string line = std::string("  ") + f.key + ": {value: " + shortest_repr(f.ref(copy)) + ", unit: " + f.unit + "}";
+      std::string line =
+          std::string("  ") + f.key + ": {value: " + shortest_decimal(f.ref(copy)) + ", unit: " + f.unit + "}";
       if (*f.comment) {
         if (line.size() < 48) line.append(48 - line.size(), ' ');
         line += std::string("  # ") + f.comment;

@@ -4,24 +4,18 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
 namespace {
 
 constexpr double kHalfPi = kPi / 2;
-
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
-}
 
 // Planar state with phi = psi = 0, omega = 0 and beta = 0.
 Vector12 planar_state(double theta, double v1, double v3) {
@@ -142,8 +136,8 @@ SteadyGlide make_glide(const GliderModel& model, double theta, double v1, double
 
 std::string check_bounds(const SteadyGlideBounds& b) {
   if (!(std::isfinite(b.alpha_max) && b.alpha_max > 0.0 && b.alpha_max < kHalfPi))
-    return fmt("alpha_max must be in (0, pi/2), got %g", b.alpha_max);
-  if (b.scan_points < 3) return fmt("scan_points must be >= 3, got %g", b.scan_points);
+    return "alpha_max must be in (0, pi/2), got " + significant(b.alpha_max, 6, kInMessage);
+  if (b.scan_points < 3) return "scan_points must be >= 3, got " + significant(b.scan_points, 6, kInMessage);
   return {};
 }
 
@@ -216,9 +210,10 @@ SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double
     f_prev = f;
   }
   if (roots.empty())
-    return failure(fmt("no steady glide for m0 = %.6g kg, rp1 = %.6g m: the pitch-moment balance has no root "
-                       "with |alpha| <= %.4g rad",
-                       m0, rp1, bounds.alpha_max));
+    return failure(
+        "no steady glide for m0 = " + significant(m0, 6, kInMessage) + " kg, rp1 = " + significant(rp1, 6, kInMessage) +
+        " m: the pitch-moment balance has no root with |alpha| <= " + significant(bounds.alpha_max, 4, kInMessage) +
+        " rad");
 
   std::vector<SteadyGlide> found;
   for (const double alpha : roots) {
@@ -237,8 +232,9 @@ SteadyGlideResult solve_steady_glide(const GliderModel& model, double m0, double
     if (std::abs(g.alpha) <= bounds.alpha_max && std::abs(g.theta) < kHalfPi && g.v_B[0] > 0.0) found.push_back(g);
   }
   if (found.empty())
-    return failure(fmt("no steady glide for m0 = %.6g kg, rp1 = %.6g m: the Newton polish left |alpha| <= %.4g rad",
-                       m0, rp1, bounds.alpha_max));
+    return failure("no steady glide for m0 = " + significant(m0, 6, kInMessage) +
+                   " kg, rp1 = " + significant(rp1, 6, kInMessage) +
+                   " m: the Newton polish left |alpha| <= " + significant(bounds.alpha_max, 4, kInMessage) + " rad");
 
   // Stable first, then the smallest |alpha| (see the header).
   const auto best = std::min_element(found.begin(), found.end(), [](const SteadyGlide& a, const SteadyGlide& b) {
@@ -302,8 +298,9 @@ SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_an
                                        const SteadyGlideBounds& bounds) {
   if (const std::string bad = check_bounds(bounds); !bad.empty()) return failure(bad);
   if (!std::isfinite(glide_angle) || !(std::abs(glide_angle) < kHalfPi))
-    return failure(fmt("glide angle must be in (-pi/2, pi/2), got %g rad", glide_angle));
-  if (!std::isfinite(V) || !(V > 0.0)) return failure(fmt("speed V must be > 0, got %g m/s", V));
+    return failure("glide angle must be in (-pi/2, pi/2), got " + significant(glide_angle, 6, kInMessage) + " rad");
+  if (!std::isfinite(V) || !(V > 0.0))
+    return failure("speed V must be > 0, got " + significant(V, 6, kInMessage) + " m/s");
   if (glide_angle == 0.0)
     return failure("a level glide (glide angle 0) needs zero drag: no steady glide exists");
   const VehicleParams& p = model.params();
@@ -311,9 +308,9 @@ SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_an
 
   const double alpha = steady_glide_alpha(c, glide_angle, bounds.alpha_max);
   if (!std::isfinite(alpha))
-    return failure(fmt("no angle of attack with |alpha| <= %.4g rad gives the glide angle %.6g rad "
-                       "(tan(gamma) = -D/L has no root in range)",
-                       bounds.alpha_max, glide_angle));
+    return failure("no angle of attack with |alpha| <= " + significant(bounds.alpha_max, 4, kInMessage) +
+                   " rad gives the glide angle " + significant(glide_angle, 6, kInMessage) +
+                   " rad (tan(gamma) = -D/L has no root in range)");
 
   // m0 from the force balance (least squares on v1_dot = v3_dot = 0, affine in m0; Eq. 5) and
   // rp1 from the pitch balance (affine in rp1), both with the model's own input split.
@@ -343,9 +340,13 @@ SteadyGlideResult inverse_steady_glide(const GliderModel& model, double glide_an
 
 std::string check_within_limits(const SteadyGlide& g, const ActuatorLimits& limits) {
   if (g.m0 < limits.m0.min || g.m0 > limits.m0.max)
-    return fmt("m0 = %.4g g is outside [%.4g, %.4g] g", 1e3 * g.m0, 1e3 * limits.m0.min, 1e3 * limits.m0.max);
+    return "m0 = " + significant(1e3 * g.m0, 4, kInMessage) + " g is outside [" +
+           significant(1e3 * limits.m0.min, 4, kInMessage) + ", " + significant(1e3 * limits.m0.max, 4, kInMessage) +
+           "] g";
   if (g.rp1 < limits.rp1.min || g.rp1 > limits.rp1.max)
-    return fmt("rp1 = %.4g mm is outside [%.4g, %.4g] mm", 1e3 * g.rp1, 1e3 * limits.rp1.min, 1e3 * limits.rp1.max);
+    return "rp1 = " + significant(1e3 * g.rp1, 4, kInMessage) + " mm is outside [" +
+           significant(1e3 * limits.rp1.min, 4, kInMessage) + ", " + significant(1e3 * limits.rp1.max, 4, kInMessage) +
+           "] mm";
   return {};
 }
 

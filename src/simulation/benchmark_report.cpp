@@ -3,13 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <sstream>
 
 #include "glidetrack/io/json.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -27,14 +27,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double v, int digits) {
-  if (std::isnan(v)) return "n/a";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 double quantile(std::vector<double> v, double q) { return nearest_rank_quantile(std::move(v), q); }
 
 double mean_of(const std::vector<double>& v) {
@@ -45,7 +37,7 @@ double mean_of(const std::vector<double>& v) {
   return n > 0 ? s / static_cast<double>(n) : kNaN;
 }
 
-std::string percent(double share) { return fmt(100.0 * share, 1) + " %"; }
+std::string percent(double share) { return fixed(100.0 * share, 1) + " %"; }
 
 }  // namespace
 
@@ -144,22 +136,22 @@ void controller_tables(std::ostringstream& o, const BenchmarkSpec& spec, const s
   o << "RMS e_ρ [m] over the run (a run that turned non-finite counts as inf):\n\n"
     << "| controller | median | p90 | worst | mean of finite |\n|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < nc; ++c)
-    o << "| " << spec.controllers[c].name << " | " << fmt(quantile(e[c], 0.5), 3) << " | "
-      << fmt(quantile(e[c], 0.9), 3) << " | " << fmt(quantile(e[c], 1.0), 3) << " | " << fmt(mean_of(e[c]), 3)
+    o << "| " << spec.controllers[c].name << " | " << fixed(quantile(e[c], 0.5), 3) << " | "
+      << fixed(quantile(e[c], 0.9), 3) << " | " << fixed(quantile(e[c], 1.0), 3) << " | " << fixed(mean_of(e[c]), 3)
       << " |\n";
   o << "\nRatio of RMS e_ρ to the best other controller on the same case (< 1: the controller wins the case):\n\n"
     << "| controller | median | p90 | worst | wins |\n|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < nc; ++c)
-    o << "| " << spec.controllers[c].name << " | " << fmt(quantile(ratio[c], 0.5), 3) << " | "
-      << fmt(quantile(ratio[c], 0.9), 3) << " | " << fmt(quantile(ratio[c], 1.0), 3) << " | "
+    o << "| " << spec.controllers[c].name << " | " << fixed(quantile(ratio[c], 0.5), 3) << " | "
+      << fixed(quantile(ratio[c], 0.9), 3) << " | " << fixed(quantile(ratio[c], 1.0), 3) << " | "
       << share(wins[c], ranked[c]) << " |\n";
   if (!base.empty()) {
     o << "\nRatio of RMS e_ρ to min(" << joined(spec.baselines, ", ") << ") on the same case:\n\n"
       << "| controller | median | p90 | worst | wins |\n|---|---|---|---|---|\n";
     for (std::size_t c = 0; c < nc; ++c) {
       if (std::find(base.begin(), base.end(), static_cast<int>(c)) != base.end()) continue;
-      o << "| " << spec.controllers[c].name << " | " << fmt(quantile(ratio_base[c], 0.5), 3) << " | "
-        << fmt(quantile(ratio_base[c], 0.9), 3) << " | " << fmt(quantile(ratio_base[c], 1.0), 3) << " | "
+      o << "| " << spec.controllers[c].name << " | " << fixed(quantile(ratio_base[c], 0.5), 3) << " | "
+        << fixed(quantile(ratio_base[c], 0.9), 3) << " | " << fixed(quantile(ratio_base[c], 1.0), 3) << " | "
         << share(wins_base[c], ranked_base[c]) << " |\n";
     }
   }
@@ -171,8 +163,8 @@ void controller_tables(std::ostringstream& o, const BenchmarkSpec& spec, const s
   for (std::size_t c = 0; c < nc; ++c)
     o << "| " << spec.controllers[c].name << " | " << nonfinite[c] << " (" << share(nonfinite[c], n) << ") | "
       << euler[c] << " (" << share(euler[c], n) << ") | " << percent(mean_of(tail_lim[c])) << " | "
-      << fmt(quantile(tail_trav[c], 0.5), 2) << " | " << fmt(quantile(rp1_trav[c], 0.5), 2) << " | "
-      << fmt(quantile(m0_trav[c], 0.5), 3) << " |\n";
+      << fixed(quantile(tail_trav[c], 0.5), 2) << " | " << fixed(quantile(rp1_trav[c], 0.5), 2) << " | "
+      << fixed(quantile(m0_trav[c], 0.5), 3) << " |\n";
 
   o << "\nMedian ratio to the best other controller, by family:\n\n| family | cases |";
   for (const ControllerSpec& c : spec.controllers) o << " " << c.name << " |";
@@ -190,7 +182,7 @@ void controller_tables(std::ostringstream& o, const BenchmarkSpec& spec, const s
     }
     if (k == 0) continue;
     o << "| " << to_string(static_cast<ReferenceFamily>(f)) << " | " << k << " |";
-    for (std::size_t c = 0; c < nc; ++c) o << " " << fmt(quantile(q[c], 0.5), 3) << " |";
+    for (std::size_t c = 0; c < nc; ++c) o << " " << fixed(quantile(q[c], 0.5), 3) << " |";
     o << "\n";
   }
 }
@@ -206,8 +198,8 @@ std::string benchmark_summary(const BenchmarkSpec& spec, Split split, const std:
   std::ostringstream o;
   o << "# " << spec.name << ": " << to_string(split) << " split\n\n";
   if (!spec.description.empty()) o << spec.description << "\n\n";
-  o << results.size() << " cases drawn from seed " << st.seed << "; controllers " << joined(names, ", ")
-    << ", every " << fmt(spec.sim.control_period, 3) << " s on the true state, RK4 at " << fmt(spec.sim.dt, 3)
+  o << results.size() << " cases drawn from seed " << st.seed << "; controllers " << joined(names, ", ") << ", every "
+    << fixed(spec.sim.control_period, 3) << " s on the true state, RK4 at " << fixed(spec.sim.dt, 3)
     << " s. Benchmark file `" << std::filesystem::path(spec.file).filename().string()
     << "`; the cases are in cases.csv.\n\n"
     << "A case is feasible when the steady-glide check (docs/references.md) flags at most "
@@ -243,7 +235,8 @@ std::string benchmark_summary(const BenchmarkSpec& spec, Split split, const std:
     for (long k : worst) {
       const CaseResult& r = results[static_cast<std::size_t>(k)];
       o << "| " << r.id << " | " << to_string(r.family) << " | ";
-      for (const ControllerOutcome& out : r.outcomes) o << (out.completed ? fmt(out.e_rho, 3) : "non-finite") << " | ";
+      for (const ControllerOutcome& out : r.outcomes)
+        o << (out.completed ? fixed(out.e_rho, 3) : "non-finite") << " | ";
       o << r.description << " |\n";
     }
   }

@@ -3,24 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "glidetrack/references/reference_reader.h"
 #include "glidetrack/simulation/study.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/parallel.h"
 
 namespace glidetrack {
 
 namespace {
-
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 // The metrics each table reports, with how to read them from a trial.
 struct Metric {
@@ -244,7 +237,7 @@ std::string error_budget_markdown(const ErrorBudget& budget, const ErrorBudgetRe
   };
   auto cell_text = [&](const BudgetCell& cell, const Metric& m) {
     const TrialStatistic ms = trial_statistic(cell.trials, m.get);
-    std::string s = ms.n > 0 ? fmt(ms.mean * m.scale, m.digits) : "–";
+    std::string s = ms.n > 0 ? fixed(ms.mean * m.scale, m.digits) : "–";
     if (ms.left_out > 0) s += " ‡" + std::to_string(ms.left_out);
     return s;
   };
@@ -287,7 +280,7 @@ std::string error_budget_markdown(const ErrorBudget& budget, const ErrorBudgetRe
           if (now.n == 0 || before.n == 0)
             o << " – |";
           else
-            o << " " << (d >= 0 ? "+" : "") << fmt(d, kMetrics[mi].digits) << " |";
+            o << " " << signed_fixed(d, kMetrics[mi].digits) << " |";
         }
       o << "\n";
     }
@@ -314,7 +307,7 @@ std::string error_budget_markdown(const ErrorBudget& budget, const ErrorBudgetRe
         }
         const bool angle = (s >= kPhi && s <= kPsi) || s >= kW1;
         const double v = n > 0 ? sum / n * (angle ? 57.29577951308232 : 1.0) : std::nan("");
-        o << " " << (angle ? fmt(v, 2) : (s < 3 ? fmt(v, 3) : fmt(v * 1000.0, 2) + " mm/s")) << " |";
+        o << " " << (angle ? fixed(v, 2) : (s < 3 ? fixed(v, 3) : fixed(v * 1000.0, 2) + " mm/s")) << " |";
       }
       o << "\n";
     }
@@ -342,17 +335,9 @@ std::string error_budget_markdown(const ErrorBudget& budget, const ErrorBudgetRe
           const Eigen::Matrix<double, 3, 12> rms = cell.sensitivity.rms();
           const Vector12 err = cell.trials.front().estimate_error_rms;
           o << "| " << r.name << ", " << r.controllers[c].name << " | d(delta)/dx |";
-          for (int s = 0; s < 12; ++s) {
-            char buf[32];
-            std::snprintf(buf, sizeof buf, "%.3g", rms(2, s));
-            o << " " << buf << " |";
-          }
+          for (int s = 0; s < 12; ++s) o << " " << significant(rms(2, s), 3) << " |";
           o << "\n| | × error |";
-          for (int s = 0; s < 12; ++s) {
-            char buf[32];
-            std::snprintf(buf, sizeof buf, "%.2g", rms(2, s) * err[s]);
-            o << " " << buf << " |";
-          }
+          for (int s = 0; s < 12; ++s) o << " " << significant(rms(2, s) * err[s], 2) << " |";
           o << "\n";
         }
       }

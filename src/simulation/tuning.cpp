@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/parallel.h"
 
 namespace glidetrack {
@@ -34,26 +34,6 @@ std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
-}
-
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// Short form for tables: 6 significant digits.
-std::string brief(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 // The feasible cases among the first n of the train split, generated once.
@@ -165,7 +145,7 @@ TuningSpec read_tuning(const ConfigNode& root) {
     const std::vector<double> box = params.get_vector(path, 2);
     if (!(box[0] < box[1])) p.fail("expected [lower, upper] with lower < upper");
     if (!(start >= box[0] && start <= box[1]))
-      p.fail("expected a box that holds the preset's own value " + exact(start));
+      p.fail("expected a box that holds the preset's own value " + significant(start, 17, kInMessage));
     s.parameters.push_back({path, box[0], box[1]});
   }
   if (root.has("objective")) {
@@ -246,8 +226,8 @@ std::string tuning_summary(const TuningSpec& spec, const TuningResult& r) {
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const TunedParameter& p = spec.parameters[i];
     const Eigen::Index k = static_cast<Eigen::Index>(i);
-    o << "| " << p.path << " | " << brief(p.lower) << " | " << brief(p.upper) << " | " << brief(r.start[k]) << " | "
-      << brief(r.best[k]) << " |\n";
+    o << "| " << p.path << " | " << significant(p.lower, 6) << " | " << significant(p.upper, 6) << " | "
+      << significant(r.start[k], 6) << " | " << significant(r.best[k], 6) << " |\n";
   }
   o << "\nOn the tuning cases:\n\n| | cost | median ratio | p90 ratio | worst ratio | wins | failed runs |\n"
        "|---|---|---|---|---|---|---|\n";
@@ -263,15 +243,18 @@ std::string tuning_values_yaml(const TuningSpec& spec, const TuningResult& r) {
   o << "# Tuned values of preset " << spec.preset.name << " (" << spec.file << "), by parameter path\n";
   o << "preset: " << spec.preset.name << "\nvalues:\n";
   for (std::size_t i = 0; i < spec.parameters.size(); ++i)
-    o << "  " << spec.parameters[i].path << ": " << exact(r.best[static_cast<Eigen::Index>(i)]) << "\n";
+    o << "  " << spec.parameters[i].path << ": " << significant(r.best[static_cast<Eigen::Index>(i)], 17, kInMessage)
+      << "\n";
   return o.str();
 }
 
 std::string tuning_history_csv(const TuningResult& r) {
   std::ostringstream o;
   o << "iteration,best_cost,median_cost,evaluations\n";
+  // 17 digits, which read back exactly.
   for (const PsoIteration& it : r.pso.history)
-    o << it.iteration << "," << exact(it.best_cost) << "," << exact(it.median_cost) << "," << it.evaluations << "\n";
+    o << it.iteration << "," << significant(it.best_cost, 17, kInMessage) << ","
+      << significant(it.median_cost, 17, kInMessage) << "," << it.evaluations << "\n";
   return o.str();
 }
 

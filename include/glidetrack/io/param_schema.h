@@ -50,7 +50,7 @@
 #include <utility>
 #include <vector>
 
-#include "glidetrack/io/decimal.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
