@@ -15,6 +15,7 @@
 
 #include "glidetrack/io/decimal.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -143,37 +144,10 @@ void add_max_log_size_option(CLI::App* cmd, std::uint64_t& bytes) {
       ->type_name("BYTES");
 }
 
-std::string shortest_number(double v) {
-  char buf[32];
-  for (int digits = 1; digits <= 9; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
-std::string format_bytes(double bytes) {
-  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int u = 0;
-  double v = bytes;
-  while (v >= 1024.0 && u < 6) {
-    v /= 1024.0;
-    ++u;
-  }
-  char buf[64];
-  if (u == 0)
-    std::snprintf(buf, sizeof buf, "%.0f bytes", v);
-  else if (v >= 1e6)
-    std::snprintf(buf, sizeof buf, "%.3g %s", v, units[u]);
-  else
-    std::snprintf(buf, sizeof buf, "%.1f %s", v, units[u]);
-  return buf;
-}
-
 void require_log_fits(double estimate, std::uint64_t limit, const ConfigNode& at, const std::string& what) {
   if (estimate <= static_cast<double>(limit)) return;
-  at.fail("expected a run whose logs fit in --max-log-size = " + format_bytes(static_cast<double>(limit)) + ", got " +
-          at.describe() + ": " + what + ", up to " + format_bytes(estimate) +
+  at.fail("expected a run whose logs fit in --max-log-size = " + byte_size(static_cast<double>(limit)) + ", got " +
+          at.describe() + ": " + what + ", up to " + byte_size(estimate) +
           " (raise --max-log-size to allow it; docs/reliability.md, \"Limits\")");
 }
 

@@ -45,12 +45,6 @@ void check_output_file(const std::string& path, const std::string& option);
 /// Adds --max-log-size BYTES (suffixes K, M, G, T: powers of 1024) to a command.
 void add_max_log_size_option(CLI::App* cmd, std::uint64_t& bytes);
 
-/// A number in the shortest of %g-style forms that reads back to it (up to 9 digits): "1e+08", "0.5".
-std::string shortest_number(double v);
-
-/// "1.5 GiB", "512 KiB", "800 bytes".
-std::string format_bytes(double bytes);
-
 /// ConfigError at `at` if a run's logs, estimated at `estimate` bytes (rows x the largest row,
 /// io/csv_log.h), exceed `limit`; `what` describes the estimate, e.g. "6000001 rows of 21 columns".
 void require_log_fits(double estimate, std::uint64_t limit, const ConfigNode& at, const std::string& what);

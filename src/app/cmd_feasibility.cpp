@@ -13,6 +13,7 @@
 #include "glidetrack/references/feasibility.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/references/reference_reader.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack::app {
 namespace {
@@ -45,9 +46,10 @@ int run_feasibility(const FeasibilityOptions& opt) {
   }
   // One sample (about 200 bytes) every step: bounded before anything is allocated.
   if (!(opt.duration / opt.step <= kMaxFeasibilitySamples))
-    throw CLI::ValidationError("--duration", "expected at most " + std::to_string(static_cast<long>(kMaxFeasibilitySamples)) +
-                                                 " samples (--duration / --step), got " + shortest_number(opt.duration) +
-                                                 " s / " + shortest_number(opt.step) + " s");
+    throw CLI::ValidationError("--duration",
+                               "expected at most " + std::to_string(static_cast<long>(kMaxFeasibilitySamples)) +
+                                   " samples (--duration / --step), got " + shortest_decimal(opt.duration) + " s / " +
+                                   shortest_decimal(opt.step) + " s");
   FeasibilitySettings s;
   s.t_end = opt.duration;
   s.dt = opt.step;

@@ -14,6 +14,7 @@
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack::app {
 namespace {
@@ -29,12 +30,6 @@ struct GlideOptions {
   CLI::Option* m0_opt = nullptr;
   CLI::Option* rp1_opt = nullptr;
 };
-
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 void print_line(const char* name, double v, const char* unit) { std::printf("  %-12s %.9g %s\n", name, v, unit); }
 void print_angle(const char* name, double v) {
@@ -65,13 +60,15 @@ int run_glide(const GlideOptions& opt) {
     require_finite(opt.rp1, "--rp1");
     // Net buoyancy is weight minus buoyancy: its size cannot exceed the vehicle's mass.
     if (!(std::abs(opt.m0) <= params.m1))
-      throw CLI::ValidationError("--m0", "expected a net buoyancy with |m0| <= m1 = " + shortest(params.m1) +
-                                             " kg (the vehicle's mass), got " + shortest(opt.m0));
+      throw CLI::ValidationError("--m0",
+                                 "expected a net buoyancy with |m0| <= m1 = " + significant(params.m1, 9, kInMessage) +
+                                     " kg (the vehicle's mass), got " + significant(opt.m0, 9, kInMessage));
     r = solve_steady_glide(model, opt.m0, opt.rp1);
   }
   if (r && !(r.glide->residual <= kMaxGlideResidual)) {
-    r.reason = "the solver found no equilibrium to round-off (residual " + shortest(r.glide->residual) +
-               " m/s^2, more than " + shortest(kMaxGlideResidual) + ")";
+    r.reason = "the solver found no equilibrium to round-off (residual " +
+               significant(r.glide->residual, 9, kInMessage) + " m/s^2, more than " +
+               significant(kMaxGlideResidual, 9, kInMessage) + ")";
     r.glide.reset();
   }
   if (!r) {

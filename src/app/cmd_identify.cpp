@@ -30,6 +30,7 @@
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/sha256.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -94,9 +95,7 @@ int run_identify(IdentifyOptions opt) {
     }
     ProgressLine progress("identify", "iterations", static_cast<std::size_t>(problem.pso.max_iterations), opt.quiet);
     const IdentificationResult result = identify(problem, [&](const PsoIteration& h) {
-      char detail[64];
-      std::snprintf(detail, sizeof detail, "best cost %.4g", h.best_cost);
-      progress.set(static_cast<std::size_t>(h.iteration), detail);
+      progress.set(static_cast<std::size_t>(h.iteration), "best cost " + significant(h.best_cost, 4));
     });
     progress.finish();
     const double wall = record.elapsed();

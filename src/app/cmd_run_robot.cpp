@@ -60,9 +60,9 @@ int run_robot(const RunRobotOptions& opt) {
     const std::string what = std::to_string(max_cycles) + " cycles of " + std::to_string(columns) + " columns";
     if (opt.duration > 0.0)
       throw CLI::ValidationError("--duration", "expected a mission whose log fits in --max-log-size = " +
-                                                   format_bytes(static_cast<double>(opt.max_log_bytes)) + ", got " +
+                                                   byte_size(static_cast<double>(opt.max_log_bytes)) + ", got " +
                                                    std::to_string(opt.duration) + " s: " + what + ", up to " +
-                                                   format_bytes(estimate) + " (raise --max-log-size to allow it)");
+                                                   byte_size(estimate) + " (raise --max-log-size to allow it)");
     require_log_fits(estimate, opt.max_log_bytes, ConfigNode::load_file(config_file).at("loop").at("duration"), what);
   }
 

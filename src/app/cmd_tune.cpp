@@ -18,6 +18,7 @@
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/simulation/tuning.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -46,7 +47,7 @@ int run_tune_command(TuneOptions opt) {
     ProgressLine progress("tune", "iterations", static_cast<std::size_t>(spec.pso.max_iterations), opt.quiet);
     const TuningResult result = tune_controller(spec, threads, [&](const PsoIteration& it) {
       check_interrupt();
-      progress.set(static_cast<std::size_t>(it.iteration), "best cost " + shortest_number(it.best_cost));
+      progress.set(static_cast<std::size_t>(it.iteration), "best cost " + significant(it.best_cost, 9));
     });
     progress.finish();
     const std::string summary = tuning_summary(spec, result);
