@@ -37,7 +37,11 @@ TEST(StudyOutput, ARunWithoutSamplesHasNoErrorsRatherThanZeroErrors) {
   EXPECT_TRUE(std::isnan(m.final_e_rho));
 }
 
-TEST(StudyOutput, NonFiniteMetricsAreNullInRmsJsonAndNotANumberInTheTable) {
+TEST(StudyOutput, NonFiniteMetricsAreNullInRmsJsonAndNamedInTheTable) {
+  // Given a run without samples (NaN errors) and one with infinite errors,
+  // when the study writes rms.json and its table,
+  // then JSON holds null for both, and the table reads n/a for the first and inf for the second
+  // (util/format.h), never a number.
   TrackingMetrics inf;
   inf.e_z = inf.e_rho = inf.e_theta = inf.xi = std::numeric_limits<double>::infinity();
   inf.samples = 10;
@@ -52,7 +56,8 @@ TEST(StudyOutput, NonFiniteMetricsAreNullInRmsJsonAndNotANumberInTheTable) {
   study.trajectories.emplace_back("linear", nullptr);
   const std::string table = table_markdown(study, runs);
   EXPECT_EQ(table.find("0.0000"), std::string::npos) << table;
-  EXPECT_NE(table.find("n/a"), std::string::npos) << table;
+  for (const char* m : {"e_z", "e_rho", "e_theta", "xi"})
+    EXPECT_NE(table.find(std::string("| ") + m + " | n/a | inf |"), std::string::npos) << m << "\n" << table;
 }
 
 TEST(StudyOutput, ANameThatWouldLeaveTheOutputFolderIsRefusedAtItsKey) {
