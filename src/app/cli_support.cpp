@@ -24,6 +24,17 @@ namespace {
 
 void on_stop_signal(int sig) { g_interrupt_signal.store(sig); }
 
+bool logs_fit(double rows, std::size_t columns, std::uint64_t limit) {
+  return CsvLog::max_bytes(rows, columns) <= static_cast<double>(limit);
+}
+
+std::string log_size_expectation(double rows, std::size_t columns, std::uint64_t limit, const std::string& got,
+                                 const std::string& what) {
+  return "expected a run whose logs fit in --max-log-size = " + byte_size(static_cast<double>(limit)) + ", got " + got +
+         ": " + what + ", up to " + byte_size(CsvLog::max_bytes(rows, columns)) +
+         " (raise --max-log-size to allow it; docs/reliability.md, \"Limits\")";
+}
+
 // A decimal number as a config file accepts it (io/decimal.h).
 bool parse_decimal(const std::string& s, double& out) {
   if (!is_decimal_number(s)) return false;
@@ -144,12 +155,17 @@ void add_max_log_size_option(CLI::App* cmd, std::uint64_t& bytes) {
       ->type_name("BYTES");
 }
 
-void require_log_fits(double estimate, std::uint64_t limit, const ConfigNode& at, const std::string& what) {
-  if (estimate <= static_cast<double>(limit)) return;
-  at.fail("expected a run whose logs fit in --max-log-size = " + byte_size(static_cast<double>(limit)) + ", got " +
-          at.describe() + ": " + what + ", up to " + byte_size(estimate) +
-          " (raise --max-log-size to allow it; docs/reliability.md, \"Limits\")");
+void require_log_fits(double rows, std::size_t columns, std::uint64_t limit, const std::function<ConfigNode()>& at,
+                      const std::string& what) {
+  if (logs_fit(rows, columns, limit)) return;
+  const ConfigNode key = at();
+  key.fail(log_size_expectation(rows, columns, limit, key.describe(), what));
 }
 
+void require_log_fits(double rows, std::size_t columns, std::uint64_t limit, const std::string& option,
+                      const std::string& got, const std::string& what) {
+  if (logs_fit(rows, columns, limit)) return;
+  throw CLI::ValidationError(option, log_size_expectation(rows, columns, limit, got, what));
+}
 
 }  // namespace glidetrack::app

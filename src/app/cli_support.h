@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "glidetrack/io/config_reader.h"
@@ -45,8 +46,17 @@ void check_output_file(const std::string& path, const std::string& option);
 /// Adds --max-log-size BYTES (suffixes K, M, G, T: powers of 1024) to a command.
 void add_max_log_size_option(CLI::App* cmd, std::uint64_t& bytes);
 
-/// ConfigError at `at` if a run's logs, estimated at `estimate` bytes (rows x the largest row,
-/// io/csv_log.h), exceed `limit`; `what` describes the estimate, e.g. "6000001 rows of 21 columns".
-void require_log_fits(double estimate, std::uint64_t limit, const ConfigNode& at, const std::string& what);
+/// Refuses, before it starts, a run whose logs may not fit in `limit` bytes (--max-log-size):
+/// `rows` rows in all, of `columns` values each, take up to CsvLog::max_bytes(rows, columns)
+/// (io/csv_log.h). If they do not fit, ConfigError at the key that `at` returns (called only
+/// then, so a command may load its file again to name the key): "expected a run whose logs fit
+/// in --max-log-size = 4.0 GiB, got <the key's value>: <what>, up to 4.4 GiB (raise ...)", where
+/// `what` describes the logs, e.g. "6000001 rows of 21 columns".
+void require_log_fits(double rows, std::size_t columns, std::uint64_t limit, const std::function<ConfigNode()>& at,
+                      const std::string& what);
+/// As above, for a run that an option makes long: CLI::ValidationError naming `option`, with
+/// `got` for what the option gave ("1e+09 s").
+void require_log_fits(double rows, std::size_t columns, std::uint64_t limit, const std::string& option,
+                      const std::string& got, const std::string& what);
 
 }  // namespace glidetrack::app

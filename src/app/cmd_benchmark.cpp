@@ -65,11 +65,10 @@ void require_worst_logs_fit(const ConfigNode& root, const BenchmarkSpec& spec, l
   }
   const double rows = static_cast<double>(periods + 1);
   const std::size_t columns = tracking_log_columns().size();
-  const double estimate = worst * controllers * rows * static_cast<double>(CsvLog::max_row_bytes(columns));
-  if (estimate > static_cast<double>(limit))
-    require_log_fits(estimate, limit, root.at("report").at("worst_cases"),
-                     std::to_string(static_cast<long>(worst * controllers)) + " worst-case logs of up to " +
-                         std::to_string(static_cast<long>(rows)) + " rows of " + std::to_string(columns) + " columns");
+  require_log_fits(
+      worst * controllers * rows, columns, limit, [&] { return root.at("report").at("worst_cases"); },
+      std::to_string(static_cast<long>(worst * controllers)) + " worst-case logs of up to " +
+          std::to_string(static_cast<long>(rows)) + " rows of " + std::to_string(columns) + " columns");
 }
 
 // The report of a whole split, from an unsharded run or merged shards: the same bytes either

@@ -56,16 +56,17 @@ int run_identify(IdentifyOptions opt) {
   const IdentificationConfig config = load_identification_config(opt.file);
   // Synthetic logs are written (one row per control step) and read back: refuse before
   // starting a set whose logs cannot fit.
-  double estimate = 0.0;
+  double rows = 0.0;
   std::string what;
   for (const LogSource& src : config.logs) {
     if (!src.scenario) continue;
-    const double rows = static_cast<double>(control_periods(src.scenario->settings) + 1);
-    estimate += rows * static_cast<double>(CsvLog::max_row_bytes(base_log_columns().size()));
-    what += (what.empty() ? "" : ", ") + src.name + ": " + std::to_string(static_cast<long>(rows)) + " rows";
+    const double log_rows = static_cast<double>(control_periods(src.scenario->settings) + 1);
+    rows += log_rows;
+    what += (what.empty() ? "" : ", ") + src.name + ": " + std::to_string(static_cast<long>(log_rows)) + " rows";
   }
-  if (estimate > static_cast<double>(opt.max_log_bytes))
-    require_log_fits(estimate, opt.max_log_bytes, ConfigNode::load_file(opt.file).at("logs"), "synthetic logs " + what);
+  require_log_fits(
+      rows, base_log_columns().size(), opt.max_log_bytes, [&] { return ConfigNode::load_file(opt.file).at("logs"); },
+      "synthetic logs " + what);
   const fs::path out = prepare_output_dir(opt.out);
 
   IdentificationProblem problem;

@@ -20,6 +20,7 @@
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/robot/robot_config.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -55,16 +56,13 @@ int run_robot(const RunRobotOptions& opt) {
   // One log row per cycle, at most max_runtime_cycles() of them: refuse before connecting.
   const long max_cycles = max_runtime_cycles(cfg.runtime, cfg.failsafe.hold);
   const std::size_t columns = runtime_log_columns().size();
-  const double estimate = static_cast<double>(max_cycles) * static_cast<double>(CsvLog::max_row_bytes(columns));
-  if (estimate > static_cast<double>(opt.max_log_bytes)) {
-    const std::string what = std::to_string(max_cycles) + " cycles of " + std::to_string(columns) + " columns";
-    if (opt.duration > 0.0)
-      throw CLI::ValidationError("--duration", "expected a mission whose log fits in --max-log-size = " +
-                                                   byte_size(static_cast<double>(opt.max_log_bytes)) + ", got " +
-                                                   std::to_string(opt.duration) + " s: " + what + ", up to " +
-                                                   byte_size(estimate) + " (raise --max-log-size to allow it)");
-    require_log_fits(estimate, opt.max_log_bytes, ConfigNode::load_file(config_file).at("loop").at("duration"), what);
-  }
+  const std::string what = std::to_string(max_cycles) + " cycles of " + std::to_string(columns) + " columns";
+  if (opt.duration > 0.0)
+    require_log_fits(static_cast<double>(max_cycles), columns, opt.max_log_bytes, "--duration",
+                     shortest_decimal(opt.duration) + " s", what);
+  require_log_fits(
+      static_cast<double>(max_cycles), columns, opt.max_log_bytes,
+      [&] { return ConfigNode::load_file(config_file).at("loop").at("duration"); }, what);
 
   const GliderModel model(cfg.vehicle);
   const std::unique_ptr<Estimator> estimator = make_estimator(model, cfg.estimator);

@@ -47,12 +47,10 @@ int run_simulate(SimulateOptions opt) {
 
   // The log has one row per control step: refuse a run whose log cannot fit before starting it.
   const long periods = control_periods(sc.settings);
-  const double estimate = static_cast<double>(periods + 1) * static_cast<double>(CsvLog::max_row_bytes(layout.size()));
-  if (estimate > static_cast<double>(opt.max_log_bytes)) {
-    const ConfigNode root = ConfigNode::load_file(opt.scenario);
-    require_log_fits(estimate, opt.max_log_bytes, root.at("duration"),
-                     std::to_string(periods + 1) + " rows of " + std::to_string(layout.size()) + " columns");
-  }
+  require_log_fits(
+      static_cast<double>(periods + 1), layout.size(), opt.max_log_bytes,
+      [&] { return ConfigNode::load_file(opt.scenario).at("duration"); },
+      std::to_string(periods + 1) + " rows of " + std::to_string(layout.size()) + " columns");
 
   const std::filesystem::path out = prepare_output_dir(opt.out);
   RunRecord record("simulate", opt.scenario, out);

@@ -49,12 +49,10 @@ void require_study_logs_fit(const ConfigNode& root, const StudyFile& study, std:
   const StudyFile::Logs logs = study.logs();
   if (logs.count == 0.0) return;
   const double rows = static_cast<double>(control_periods(study.sim()) + 1);
-  const double estimate = logs.count * rows * static_cast<double>(CsvLog::max_row_bytes(logs.columns));
-  if (estimate > static_cast<double>(limit))
-    require_log_fits(estimate, limit, root.at("duration"),
-                     std::to_string(static_cast<long>(logs.count)) + " logs of " +
-                         std::to_string(static_cast<long>(rows)) + " rows of " + std::to_string(logs.columns) +
-                         " columns");
+  require_log_fits(
+      logs.count * rows, logs.columns, limit, [&] { return root.at("duration"); },
+      std::to_string(static_cast<long>(logs.count)) + " logs of " + std::to_string(static_cast<long>(rows)) +
+          " rows of " + std::to_string(logs.columns) + " columns");
 }
 
 int run_study_command(StudyOptions opt) {

@@ -34,6 +34,12 @@ class CsvLog {
   static constexpr std::uint64_t max_row_bytes(std::size_t columns) {
     return static_cast<std::uint64_t>(columns) * (kMaxValueBytes + 1);
   }
+  /// Upper bound of the bytes that `rows` rows of `columns` values take, in one log or several
+  /// (header lines aside): the one estimate that every command checks against --max-log-size
+  /// before it runs (docs/reliability.md, "Limits"). A double: a refused run may pass 2^64 bytes.
+  static constexpr double max_bytes(double rows, std::size_t columns) {
+    return rows * static_cast<double>(max_row_bytes(columns));
+  }
 
   /// Opens `path` and writes the header at once. Throws std::runtime_error if it cannot be
   /// opened, LogWriteError if the header cannot be written.
