@@ -8,7 +8,6 @@
 // terminal a progress line counts the runs or trials.
 // Exit codes: 0 done; 1 a run turned non-finite, a log could not be written or plotting failed;
 // 2 bad input (a study whose logs would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM.
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -46,12 +45,11 @@ struct StudyOptions {
 // Refuses a study whose logs cannot fit before anything runs: each log holds one row per
 // control step.
 void require_study_logs_fit(const ConfigNode& root, const StudyFile& study, std::uint64_t limit) {
-  const StudyFile::Logs logs = study.logs();
+  const LogSet logs = study.logs();
   if (logs.count == 0.0) return;
-  const double rows = static_cast<double>(control_periods(study.sim()) + 1);
   require_log_fits(
-      logs.count * rows, logs.columns, limit, [&] { return root.at("duration"); },
-      std::to_string(static_cast<long>(logs.count)) + " logs of " + std::to_string(static_cast<long>(rows)) +
+      logs.count * logs.rows, logs.columns, limit, [&] { return root.at("duration"); },
+      std::to_string(static_cast<long>(logs.count)) + " logs of " + std::to_string(static_cast<long>(logs.rows)) +
           " rows of " + std::to_string(logs.columns) + " columns");
 }
 
@@ -76,11 +74,6 @@ int run_study_command(StudyOptions opt) {
   info.extra["threads"] = threads;
   if (const std::optional<std::uint64_t> seed = study.seed()) info.extra["seed"] = *seed;
 
-  // Each run's length, and the study's: the logged samples of all runs, and the latest time
-  // any of them reached.
-  Json run_results = Json::array();
-  long control_steps = 0;
-  double t_end = 0.0;
   StudyReport report;
   try {
     // An error budget reports no progress: its jobs are the cells of its tables.
@@ -90,20 +83,10 @@ int run_study_command(StudyOptions opt) {
       if (progress) progress->tick();
     });
     if (progress) progress->finish();
-    for (const StudyRunRecord& r : report.runs) {
+    for (const StudyRunRecord& r : report.runs)
       if (!r.completed)
         std::cerr << "warning: " << r.trajectory << "/" << r.controller
                   << (r.trial >= 0 ? " trial " + std::to_string(r.trial) : std::string()) << ": " << r.message << "\n";
-      Json run = {{"trajectory", r.trajectory}, {"controller", r.controller}};
-      if (r.trial >= 0) run["trial"] = r.trial;
-      run["stop_reason"] = to_string(r.completed ? StopReason::kCompleted : StopReason::kNonFinite);
-      run["control_steps"] = r.control_steps;
-      run["t_end"] = r.t_end;
-      if (!r.log_path.empty()) run["log"] = std::filesystem::path(r.log_path).lexically_relative(out).generic_string();
-      run_results.push_back(std::move(run));
-      control_steps += r.control_steps;
-      t_end = std::max(t_end, r.t_end);
-    }
     write_study_report(report, opt.out);
   } catch (const Interrupted& e) {
     // Every log written so far ends on a complete row; the tables need every run.
@@ -118,22 +101,15 @@ int run_study_command(StudyOptions opt) {
 
   if (!opt.quiet) std::cout << report.table << "\n";
 
-  int plot_status = 0;
-  if (!opt.no_plots) {
-    const std::string kind = study.kind();
-    const std::string script = kind == "simulation"   ? "plot_study.py"
-                               : kind == "experiment" ? "plot_experiment.py"
-                                                      : "plot_budget.py";
-    plot_status = run_plot_script(script, opt.out, opt.quiet);
-  }
+  const int plot_status = opt.no_plots ? 0 : run_plot_script(study.figure_script(), opt.out, opt.quiet);
 
   info.integrator = integrator_name(study.sim().integrator);
-  info.control_steps = control_steps;
-  info.t_end = t_end;
+  info.control_steps = report.control_steps;
+  info.t_end = report.t_end;
   info.extra["runs"] = report.run_count;
   info.extra["simulation_wall_time_s"] = sim_wall;
   info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
-  info.extra["run_results"] = std::move(run_results);
+  info.extra["run_results"] = study_run_results(report, out);
   const int code = record.finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk,
                                  report.all_completed ? StopReason::kCompleted : StopReason::kNonFinite);
   if (!opt.quiet)

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/simulation/study_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/json.h"
+#include "glidetrack/io/stop_reason.h"
 
 namespace glidetrack {
 
@@ -68,15 +70,21 @@ std::size_t StudyFile::jobs() const {
 
 const char* StudyFile::job_unit() const { return std::holds_alternative<SimulationStudy>(spec) ? "runs" : "trials"; }
 
-StudyFile::Logs StudyFile::logs() const {
+LogSet StudyFile::logs() const {
+  const double rows = static_cast<double>(control_periods(sim()) + 1);
   return std::visit(Overloaded{[&](const SimulationStudy&) {
-                                 return Logs{static_cast<double>(jobs()), tracking_log_columns().size()};
+                                 return LogSet{static_cast<double>(jobs()), rows, tracking_log_columns().size()};
                                },
                                [&](const ExperimentStudy&) {
-                                 return Logs{static_cast<double>(jobs()), experiment_log_columns().size()};
+                                 return LogSet{static_cast<double>(jobs()), rows, experiment_log_columns().size()};
                                },
-                               [](const ErrorBudget&) { return Logs{}; }},
+                               [](const ErrorBudget&) { return LogSet{}; }},
                     spec);
+}
+
+const char* StudyFile::figure_script() const {
+  static const char* const kScripts[] = {"plot_study.py", "plot_experiment.py", "plot_budget.py"};
+  return kScripts[spec.index()];
 }
 
 StudyFile read_study_file(const ConfigNode& root) {
@@ -132,7 +140,26 @@ StudyReport run_study_file(const StudyFile& study, const std::string& out_dir, i
           for (const TrialMetrics& t : cell.trials) report.all_completed = report.all_completed && t.completed;
         }
   }
+  for (const StudyRunRecord& r : report.runs) {
+    report.control_steps += r.control_steps;
+    report.t_end = std::max(report.t_end, r.t_end);
+  }
   return report;
+}
+
+Json study_run_results(const StudyReport& report, const std::filesystem::path& out_dir) {
+  Json runs = Json::array();
+  for (const StudyRunRecord& r : report.runs) {
+    Json run = {{"trajectory", r.trajectory}, {"controller", r.controller}};
+    if (r.trial >= 0) run["trial"] = r.trial;
+    run["stop_reason"] = to_string(r.completed ? StopReason::kCompleted : StopReason::kNonFinite);
+    run["control_steps"] = r.control_steps;
+    run["t_end"] = r.t_end;
+    if (!r.log_path.empty())
+      run["log"] = std::filesystem::path(r.log_path).lexically_relative(out_dir).generic_string();
+    runs.push_back(std::move(run));
+  }
+  return runs;
 }
 
 void write_study_report(const StudyReport& report, const std::string& out_dir) {

@@ -44,6 +44,7 @@ TEST(StudyFile, EveryShippedStudyIsReadAsTheKindItNames) {
   EXPECT_EQ(exp.jobs(), 80u);
   EXPECT_STREQ(exp.job_unit(), "trials");
   EXPECT_EQ(exp.logs().count, 80.0);
+  EXPECT_EQ(exp.logs().rows, static_cast<double>(control_periods(exp.sim()) + 1));
   EXPECT_EQ(exp.logs().columns, experiment_log_columns().size());
   EXPECT_EQ(exp.sim().control_period, 0.1);
   const StudyFile budget = shipped("experiment_error_budget");
@@ -54,6 +55,19 @@ TEST(StudyFile, EveryShippedStudyIsReadAsTheKindItNames) {
   EXPECT_STREQ(sim.job_unit(), "runs");
   EXPECT_EQ(sim.logs().columns, tracking_log_columns().size());
   EXPECT_EQ(sim.logs().count, static_cast<double>(sim.jobs()));
+  EXPECT_EQ(sim.logs().rows, 60001.0);  // 600 s every 0.01 s (100 Hz), and t = 0
+}
+
+TEST(StudyFile, EachKindNamesTheScriptOfItsFigures) {
+  // Given a shipped study of each kind, when asked for its figures' script, then it names the
+  // script of its kind, and that script is in scripts/.
+  const std::pair<const char*, const char*> kinds[] = {{"paper_simulation", "plot_study.py"},
+                                                       {"paper_experiment", "plot_experiment.py"},
+                                                       {"experiment_error_budget", "plot_budget.py"}};
+  for (const auto& [name, script] : kinds) {
+    EXPECT_STREQ(shipped(name).figure_script(), script) << name;
+    EXPECT_TRUE(std::filesystem::is_regular_file(std::string(GLIDETRACK_SOURCE_DIR) + "/scripts/" + script)) << script;
+  }
 }
 
 TEST(StudyFile, ASeedReplacesTheTrialsSeedAndASimulationStudyRefusesOne) {
@@ -106,6 +120,9 @@ TEST(StudyFile, AnExperimentReportsEveryTrialOverItsWholeLength) {
   EXPECT_EQ(r.runs[1].trial, 1);
   EXPECT_EQ(r.runs[2].controller, "baseline");
   EXPECT_TRUE(r.all_completed);
+  // and the study's length is the sum of its runs', up to the latest time any reached
+  EXPECT_EQ(r.control_steps, 16 * 201);
+  EXPECT_NEAR(r.t_end, 20.0, 1e-9);
   EXPECT_EQ(json_text(r.results), json_text(experiment_rms_json(run_experiment_study(e, "", 1))));
 }
 
@@ -124,6 +141,8 @@ TEST(StudyFile, ABudgetCountsItsTrialsAndReportsNoProgress) {
   EXPECT_EQ(done, 0);
   EXPECT_EQ(r.results_name, "budget.json");
   EXPECT_TRUE(r.runs.empty());
+  EXPECT_EQ(r.control_steps, 0);
+  EXPECT_EQ(r.t_end, 0.0);
   EXPECT_EQ(r.run_count, 2u * 2u * 4u * 2u);  // rows x trajectories x controllers x trials
   EXPECT_EQ(r.results["rows"].size(), 2u);
   EXPECT_EQ(r.results["rows"][1]["name"], "full");
@@ -147,4 +166,21 @@ TEST(StudyFile, ASimulationStudyReportsEachRunAndItsLog) {
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "rms.json"));
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "table.md"));
   std::filesystem::remove_all(out);
+}
+
+TEST(StudyFile, TheRunRecordListsEveryRunWithItsLogInTheOutputFolder) {
+  // Given a report of a completed simulation run with a log and an experiment trial that stopped,
+  StudyReport r;
+  const std::filesystem::path out = "/tmp/out/study";
+  r.runs.push_back({"linear", "pid", -1, true, "", 6001, 600.0, (out / "linear" / "pid" / "log.csv").string()});
+  r.runs.push_back({"eq21", "proposed", 3, false, "state turned non-finite", 12, 1.1, ""});
+  // when run.json's list of runs is made,
+  const Json runs = study_run_results(r, out);
+  // then each run has its names, its trial if it is one, why it stopped, its length and its log
+  // relative to the output folder.
+  EXPECT_EQ(json_text_compact(runs),
+            "[{\"trajectory\": \"linear\", \"controller\": \"pid\", \"stop_reason\": \"completed\", "
+            "\"control_steps\": 6001, \"t_end\": 600, \"log\": \"linear/pid/log.csv\"}, "
+            "{\"trajectory\": \"eq21\", \"controller\": \"proposed\", \"trial\": 3, \"stop_reason\": \"non_finite\", "
+            "\"control_steps\": 12, \"t_end\": 1.1}]");
 }

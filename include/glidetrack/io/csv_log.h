@@ -25,6 +25,14 @@ class LogWriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Logs that a run will write, as its size estimate counts them (CsvLog::max_bytes): `count`
+/// logs of up to `rows` rows of `columns` values each.
+struct LogSet {
+  double count = 0.0;
+  double rows = 0.0;
+  std::size_t columns = 0;
+};
+
 class CsvLog {
  public:
   /// Longest value as written (e.g. "-2.2250738585072014e-308"), without its separator.

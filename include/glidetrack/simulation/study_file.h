@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/json.h"
 #include "glidetrack/simulation/error_budget.h"
 #include "glidetrack/simulation/experiment.h"
@@ -44,13 +46,12 @@ struct StudyFile {
   std::size_t jobs() const;
   /// What a job is: "runs" or "trials".
   const char* job_unit() const;
-  /// The logs a run with an output folder writes: `count` logs of `columns` columns, each of
-  /// one row per control step. None for an error budget, which writes its tables only.
-  struct Logs {
-    double count = 0.0;
-    std::size_t columns = 0;
-  };
-  Logs logs() const;
+  /// The logs a run with an output folder writes: one per run or trial, each of one row per
+  /// control step. None for an error budget, which writes its tables only.
+  LogSet logs() const;
+  /// The script of scripts/ that draws this kind's figures from its output folder:
+  /// plot_study.py, plot_experiment.py or plot_budget.py.
+  const char* figure_script() const;
 };
 
 /// Reads a study file of any kind. ConfigError at `kind` for a kind not in study_kinds(), and
@@ -78,6 +79,8 @@ struct StudyReport {
   std::vector<StudyRunRecord> runs;
   std::size_t run_count = 0;  ///< runs or trials, an error budget's included
   bool all_completed = true;
+  long control_steps = 0;  ///< the logged control steps of every run in `runs`
+  double t_end = 0.0;      ///< the latest time any run in `runs` reached [s]
 };
 
 /// Runs every run of the study on `threads` threads (<= 0: every core); with `out_dir`, the
@@ -89,5 +92,10 @@ StudyReport run_study_file(const StudyFile& study, const std::string& out_dir, i
 
 /// Writes out_dir/<results_name> and out_dir/table.md, making out_dir if it does not exist.
 void write_study_report(const StudyReport& report, const std::string& out_dir);
+
+/// Every run of `report` as run.json lists it (`run_results`): trajectory, controller, the trial
+/// of an experiment study, stop reason, control steps, t_end and the log's path relative to
+/// `out_dir`.
+Json study_run_results(const StudyReport& report, const std::filesystem::path& out_dir);
 
 }  // namespace glidetrack
