@@ -13,7 +13,6 @@
 // Exit codes: 0 done (a controller whose run turned non-finite is a result, reported as a
 // failure); 1 plotting failed or an output could not be written; 2 bad input (worst-case logs
 // that would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM, with run.json saying so.
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -48,49 +47,23 @@ struct BenchmarkOptions {
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
 };
 
-SplitSettings& mutable_split(BenchmarkSpec& spec, Split split) { return split == Split::kTrain ? spec.train : spec.test; }
-
-// Refuses a report whose worst-case logs cannot fit before anything runs: up to worst_cases
-// cases per controller, each logged with every controller, one row per control step of the
-// longest family drawn.
+// Refuses a report whose worst-case logs cannot fit before anything runs.
 void require_worst_logs_fit(const ConfigNode& root, const BenchmarkSpec& spec, long cases, std::uint64_t limit) {
-  const double controllers = static_cast<double>(spec.controllers.size());
-  const double worst = std::min(static_cast<double>(cases), spec.worst_cases * controllers);
-  long periods = 0;
-  for (const FamilySettings& f : spec.families) {
-    if (!(f.weight > 0.0)) continue;
-    SimulationSettings s = spec.sim;
-    s.duration = f.duration;
-    periods = std::max(periods, control_periods(s));
-  }
-  const double rows = static_cast<double>(periods + 1);
-  const std::size_t columns = tracking_log_columns().size();
+  const LogSet logs = worst_case_logs(spec, cases);
   require_log_fits(
-      worst * controllers * rows, columns, limit, [&] { return root.at("report").at("worst_cases"); },
-      std::to_string(static_cast<long>(worst * controllers)) + " worst-case logs of up to " +
-          std::to_string(static_cast<long>(rows)) + " rows of " + std::to_string(columns) + " columns");
+      logs.count * logs.rows, logs.columns, limit, [&] { return root.at("report").at("worst_cases"); },
+      std::to_string(static_cast<long>(logs.count)) + " worst-case logs of up to " +
+          std::to_string(static_cast<long>(logs.rows)) + " rows of " + std::to_string(logs.columns) + " columns");
 }
 
-// The report of a whole split, from an unsharded run or merged shards: the same bytes either
-// way. The worst cases are run again, with logs, for their paths: a case is the same run
-// wherever and whenever it is generated. Returns the summary.
+// The report of a whole split, from an unsharded run or merged shards, with a progress line
+// over the worst cases it logs again. Returns the summary.
 std::string write_report(const BenchmarkSpec& spec, Split split, const std::vector<CaseResult>& results,
                          const std::filesystem::path& out, int threads, bool quiet) {
-  const std::string summary = benchmark_summary(spec, split, results);
-  write_text_file((out / "summary.md").string(), summary);
-  write_text_file((out / "cases.csv").string(), benchmark_cases_csv(spec, split, results));
   const std::vector<long> worst = worst_cases(spec, results);
-  std::filesystem::remove_all(out / "worst");
-  std::vector<std::string> dirs;
-  for (long k : worst) {
-    dirs.push_back((out / "worst" / results[static_cast<std::size_t>(k)].id).string());
-    std::filesystem::create_directories(dirs.back());
-  }
   ProgressLine progress("benchmark", "worst-case logs", worst.size(), quiet);
-  parallel_for(worst.size(), threads, [&](std::size_t i) {
-    run_case(spec, generate_case(spec, split, worst[i]), dirs[i]);
-    progress.tick();
-  });
+  const std::string summary =
+      write_benchmark_report(spec, split, results, worst, out, threads, [&] { progress.tick(); });
   progress.finish();
   return summary;
 }
@@ -146,12 +119,11 @@ int run_benchmark_command(BenchmarkOptions opt) {
     }
   }
   if (opt.seed_option->count() > 0) {
-    const Split other = split == Split::kTrain ? Split::kTest : Split::kTrain;
-    if (opt.seed == split_settings(spec, other).seed)
-      throw CLI::ValidationError("--seed", "expected a seed other than the " + std::string(to_string(other)) +
-                                               " split's (" + std::to_string(opt.seed) +
-                                               "), so that the splits share no case");
-    mutable_split(spec, split).seed = opt.seed;
+    try {
+      set_split_seed(spec, split, opt.seed);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--seed", e.what());
+    }
   }
   const long cases = split_settings(spec, split).cases;
   if (opt.shard.empty()) require_worst_logs_fit(root, spec, cases, opt.max_log_bytes);
@@ -204,7 +176,7 @@ int run_merge_command(const BenchmarkOptions& opt) {
                       "the benchmark file " + first.benchmark_file + " as the shards ran it, but it has changed since");
   const ConfigNode root = ConfigNode::load_file(first.benchmark_file);
   BenchmarkSpec spec = read_benchmark(root);
-  mutable_split(spec, first.split).seed = first.seed;  // the shards' seed, --seed included
+  split_settings(spec, first.split).seed = first.seed;  // the shards' seed, --seed included
   std::vector<std::string> names;
   for (const ControllerSpec& c : spec.controllers) names.push_back(c.name);
   if (names != first.controllers)

@@ -9,7 +9,10 @@
 #include <sstream>
 
 #include "glidetrack/io/json.h"
+#include "glidetrack/simulation/benchmark_case.h"
+#include "glidetrack/simulation/tracking.h"
 #include "glidetrack/util/format.h"
+#include "glidetrack/util/parallel.h"
 
 namespace glidetrack {
 
@@ -268,6 +271,38 @@ std::string benchmark_cases_csv(const BenchmarkSpec& spec, Split split, const st
     }
   }
   return o.str();
+}
+
+LogSet worst_case_logs(const BenchmarkSpec& spec, long cases) {
+  const double controllers = static_cast<double>(spec.controllers.size());
+  const double worst = std::min(static_cast<double>(cases), spec.worst_cases * controllers);
+  long periods = 0;
+  for (const FamilySettings& f : spec.families) {
+    if (!(f.weight > 0.0)) continue;
+    SimulationSettings s = spec.sim;
+    s.duration = f.duration;
+    periods = std::max(periods, control_periods(s));
+  }
+  return {worst * controllers, static_cast<double>(periods + 1), tracking_log_columns().size()};
+}
+
+std::string write_benchmark_report(const BenchmarkSpec& spec, Split split, const std::vector<CaseResult>& results,
+                                   const std::vector<long>& worst, const std::filesystem::path& out, int threads,
+                                   const std::function<void()>& on_log_done) {
+  const std::string summary = benchmark_summary(spec, split, results);
+  write_text_file((out / "summary.md").string(), summary);
+  write_text_file((out / "cases.csv").string(), benchmark_cases_csv(spec, split, results));
+  std::filesystem::remove_all(out / "worst");
+  std::vector<std::string> dirs;
+  for (long k : worst) {
+    dirs.push_back((out / "worst" / results[static_cast<std::size_t>(k)].id).string());
+    std::filesystem::create_directories(dirs.back());
+  }
+  parallel_for(worst.size(), threads, [&](std::size_t i) {
+    run_case(spec, generate_case(spec, split, worst[i]), dirs[i]);
+    if (on_log_done) on_log_done();
+  });
+  return summary;
 }
 
 }  // namespace glidetrack

@@ -34,6 +34,18 @@ const SplitSettings& split_settings(const BenchmarkSpec& spec, Split split) {
   return split == Split::kTrain ? spec.train : spec.test;
 }
 
+SplitSettings& split_settings(BenchmarkSpec& spec, Split split) {
+  return split == Split::kTrain ? spec.train : spec.test;
+}
+
+void set_split_seed(BenchmarkSpec& spec, Split split, std::uint64_t seed) {
+  const Split other = split == Split::kTrain ? Split::kTest : Split::kTrain;
+  if (seed == split_settings(spec, other).seed)
+    throw std::invalid_argument("expected a seed other than the " + std::string(to_string(other)) + " split's (" +
+                                std::to_string(seed) + "), so that the splits share no case");
+  split_settings(spec, split).seed = seed;
+}
+
 BenchmarkSpec read_benchmark(const ConfigNode& root) {
   root.allow_keys({"kind", "name", "description", "vehicle", "controller_presets", "controllers", "baselines",
                    "simulation", "initial_v_body", "metrics", "splits", "families", "start", "perturbation", "current",

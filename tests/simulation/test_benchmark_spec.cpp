@@ -2,6 +2,7 @@
 // The benchmark file (simulation/benchmark_spec.h): a bad value names file, key and line.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,4 +53,23 @@ TEST(Benchmark, BadBenchmarkFilesNameTheKeyAndLine) {
     EXPECT_NE(msg.find("tracking.yaml:"), std::string::npos) << msg;
     EXPECT_NE(msg.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << msg;
   }
+}
+
+TEST(Benchmark, ASplitTakesAnySeedButTheOtherSplits) {
+  // Given the shipped benchmark (train seed 1001, test seed 2002),
+  BenchmarkSpec spec = spec_with();
+  // when the test split is given the train split's seed, then it is refused, and nothing changes;
+  try {
+    set_split_seed(spec, Split::kTest, 1001);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "expected a seed other than the train split's (1001), so that the splits share no case");
+  }
+  EXPECT_EQ(spec.test.seed, 2002u);
+  // and any other seed is the split's own, the other split left as it was.
+  set_split_seed(spec, Split::kTrain, 7);
+  EXPECT_EQ(split_settings(spec, Split::kTrain).seed, 7u);
+  EXPECT_EQ(split_settings(spec, Split::kTest).seed, 2002u);
+  split_settings(spec, Split::kTest).cases = 3;
+  EXPECT_EQ(spec.test.cases, 3);
 }

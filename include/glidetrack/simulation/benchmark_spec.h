@@ -81,6 +81,11 @@ enum class Split { kTrain, kTest };
 const char* to_string(Split split);
 /// "train" or "test"; std::invalid_argument otherwise.
 Split split_from_string(const std::string& name);
+/// The seed and case count of `split`: spec.train or spec.test.
 const SplitSettings& split_settings(const BenchmarkSpec& spec, Split split);
+SplitSettings& split_settings(BenchmarkSpec& spec, Split split);
+/// Draws the cases of `split` from `seed` instead of the file's. std::invalid_argument if it is
+/// the other split's seed: the splits would then share every case.
+void set_split_seed(BenchmarkSpec& spec, Split split, std::uint64_t seed);
 
 }  // namespace glidetrack
