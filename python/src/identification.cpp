@@ -30,14 +30,7 @@ py::dict identify_file(const std::string& path, const std::string& out, std::opt
                        std::optional<int> max_iterations) {
   const std::string file = resolve_config(path, "identification");
   const IdentificationConfig config = load_identification_config(file);
-  IdentificationProblem problem;
-  problem.start = config.start;
-  problem.parameters = config.parameters;
-  problem.weights = config.weights;
-  problem.replay = config.replay;
-  problem.pso = config.pso;
-  problem.refinement = config.refinement;
-  problem.identifiability = config.identifiability;
+  IdentificationProblem problem = identification_problem(config);
   if (threads) problem.pso.threads = *threads;
   if (seed) problem.pso.seed = *seed;
   if (particles) problem.pso.particles = *particles;

@@ -69,20 +69,13 @@ int run_identify(IdentifyOptions opt) {
       "synthetic logs " + what);
   const fs::path out = prepare_output_dir(opt.out);
 
-  IdentificationProblem problem;
-  problem.start = config.start;
-  problem.parameters = config.parameters;
-  problem.weights = config.weights;
-  problem.replay = config.replay;
-  problem.pso = config.pso;
+  IdentificationProblem problem = identification_problem(config);
   if (opt.threads >= 0) problem.pso.threads = opt.threads;
   if (opt.seed_option->count() > 0) problem.pso.seed = opt.seed;
   RunRecord record("identify", opt.file, out);
   RunInfo& info = record.info();
   info.integrator = integrator_name(IntegratorKind::kRk4);  // every log is replayed with RK4 (trajectory_cost.h)
   info.extra["start_vehicle"] = config.vehicle_file;
-  problem.refinement = config.refinement;
-  problem.identifiability = config.identifiability;
   const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
   try {
     for (const LogSource& src : config.logs) {

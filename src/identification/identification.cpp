@@ -16,6 +16,18 @@ VehicleParams apply_parameters(const VehicleParams& base, const std::vector<Para
   return p;
 }
 
+IdentificationProblem identification_problem(const IdentificationConfig& config) {
+  IdentificationProblem problem;
+  problem.start = config.start;
+  problem.parameters = config.parameters;
+  problem.weights = config.weights;
+  problem.replay = config.replay;
+  problem.pso = config.pso;
+  problem.refinement = config.refinement;
+  problem.identifiability = config.identifiability;
+  return problem;
+}
+
 IdentificationResult identify(const IdentificationProblem& problem,
                               const std::function<void(const PsoIteration&)>& progress) {
   const std::size_t n = problem.parameters.size();

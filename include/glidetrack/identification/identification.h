@@ -37,6 +37,11 @@ struct IdentificationProblem {
   IdentifiabilitySettings identifiability;
 };
 
+/// The problem a run file sets (identification_config.h): its start vehicle, parameters, cost
+/// weights and the settings of the replay, the swarm, the polish and the identifiability. Its
+/// logs are left empty, for the caller to read or simulate.
+IdentificationProblem identification_problem(const IdentificationConfig& config);
+
 struct ParameterResult {
   ParameterChoice choice;
   std::string unit;
