@@ -30,8 +30,7 @@ struct MakeTableOptions {
 int run_make_table(MakeTableOptions opt) {
   const VehicleParams vehicle = load_vehicle_file(resolve_config(opt.vehicle, "vehicles", "vehicle"));
   if (opt.mixed) opt.spec.kind = SweepKind::kGrid;
-  const double n = static_cast<double>(opt.spec.points);
-  const double n_rows = static_cast<double>(opt.spec.speeds.size()) * (opt.mixed ? n * n * n : 3.0 * n);
+  const double n_rows = force_table_rows(opt.spec);
   if (n_rows > kMaxForceTableRows)
     throw CLI::ValidationError("--points", "expected a table of at most 1000000 rows (speeds x points^3 with --mixed, "
                                            "speeds x 3 points without), got " +

@@ -46,6 +46,11 @@ void write_force_table(const std::vector<ForceSample>& rows, const std::string& 
   log.close();
 }
 
+double force_table_rows(const ForceSweepSpec& spec) {
+  const double n = static_cast<double>(spec.points);
+  return static_cast<double>(spec.speeds.size()) * (spec.kind == SweepKind::kGrid ? n * n * n : 3.0 * n);
+}
+
 void validate(const ForceSweepSpec& spec) {
   if (spec.speeds.empty()) throw std::invalid_argument("force sweep: needs at least one speed");
   for (double V : spec.speeds)
@@ -58,8 +63,7 @@ void validate(const ForceSweepSpec& spec) {
   angle(spec.beta_max, "beta_max");
   angle(spec.delta_max, "delta_max");
   if (spec.points < 3) throw std::invalid_argument("force sweep: points must be >= 3");
-  const double n = static_cast<double>(spec.points);
-  const double rows = static_cast<double>(spec.speeds.size()) * (spec.kind == SweepKind::kGrid ? n * n * n : 3.0 * n);
+  const double rows = force_table_rows(spec);
   if (rows > kMaxForceTableRows)
     throw std::invalid_argument("force sweep: " + std::to_string(static_cast<long>(rows)) +
                                 " rows (speeds x points^3 for a grid, x 3 points for sweeps), more than the limit of 1000000");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "glidetrack/identification/coefficient_fit.h"
@@ -152,6 +153,24 @@ TEST(CoefficientFit, ASingleAlphaMagnitudeCannotSeparateDragTerms) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot separate C_D0, C_D^alpha"), std::string::npos) << e.what();
   }
+}
+
+TEST(ForceTable, TheRowsOfASweepAreCountedAsItIsGenerated) {
+  // Given one-at-a-time sweeps and a grid, when their rows are counted, then the count is that of
+  // the generated table: speeds x 3 points, and speeds x points^3.
+  const VehicleParams truth = miniglider_params();
+  ForceSweepSpec spec;
+  EXPECT_EQ(force_table_rows(spec), 2.0 * 3.0 * 15.0);
+  EXPECT_EQ(force_table_rows(spec), static_cast<double>(generate_force_table(truth, spec).size()));
+  spec.kind = SweepKind::kGrid;
+  spec.points = 5;
+  spec.speeds = {0.1, 0.25, 0.5};
+  EXPECT_EQ(force_table_rows(spec), 3.0 * 125.0);
+  EXPECT_EQ(force_table_rows(spec), static_cast<double>(generate_force_table(truth, spec).size()));
+  // and a grid past the limit is refused by validate, before anything is allocated.
+  spec.points = 101;
+  EXPECT_GT(force_table_rows(spec), kMaxForceTableRows);
+  EXPECT_THROW(validate(spec), std::invalid_argument);
 }
 
 TEST(ForceTable, MissingColumnIsNamed) {

@@ -64,6 +64,10 @@ struct ForceSweepSpec {
   std::uint64_t seed = 1;     ///< seed of the noise (glidetrack::Rng)
 };
 
+/// The rows of the table of `spec`: speeds x points^3 for a grid, speeds x 3 points for the
+/// one-at-a-time sweeps. A double, as a spec out of range can ask for more than a long holds.
+double force_table_rows(const ForceSweepSpec& spec);
+
 /// Throws std::invalid_argument naming the first field out of range.
 void validate(const ForceSweepSpec& spec);
 
