@@ -14,6 +14,7 @@
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack::app {
 namespace {
@@ -29,12 +30,6 @@ struct GlideOptions {
   CLI::Option* m0_opt = nullptr;
   CLI::Option* rp1_opt = nullptr;
 };
-
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 void print_line(const char* name, double v, const char* unit) { std::printf("  %-12s %.9g %s\n", name, v, unit); }
 void print_angle(const char* name, double v) {
@@ -68,13 +63,15 @@ int run_glide(const GlideOptions& opt) {
     const double mass = rigid ? params.rigid.hull_mass + params.rigid.movable_mass : params.m1;
     if (!(std::abs(opt.m0) <= mass))
       throw CLI::ValidationError("--m0", std::string("expected a net buoyancy with |m0| <= ") +
-                                             (rigid ? "hull + movable mass = " : "m1 = ") + shortest(mass) +
-                                             " kg (the vehicle's mass), got " + shortest(opt.m0));
+                                             (rigid ? "hull + movable mass = " : "m1 = ") +
+                                             significant(mass, 9, kInMessage) + " kg (the vehicle's mass), got " +
+                                             significant(opt.m0, 9, kInMessage));
     r = solve_steady_glide(model, opt.m0, opt.rp1);
   }
   if (r && !(r.glide->residual <= kMaxGlideResidual)) {
-    r.reason = "the solver found no equilibrium to round-off (residual " + shortest(r.glide->residual) +
-               " m/s^2, more than " + shortest(kMaxGlideResidual) + ")";
+    r.reason = "the solver found no equilibrium to round-off (residual " +
+               significant(r.glide->residual, 9, kInMessage) + " m/s^2, more than " +
+               significant(kMaxGlideResidual, 9, kInMessage) + ")";
     r.glide.reset();
   }
   if (!r) {
@@ -91,8 +88,8 @@ int run_glide(const GlideOptions& opt) {
   print_angle("glide angle", g.glide_angle);
   std::printf("  %-12s [%.9g, %.9g, %.9g] m/s\n", "v_b", g.v_B[0], g.v_B[1], g.v_B[2]);
   print_line("residual", g.residual, "(max |v_dot| [m/s^2], |w_dot| [rad/s^2])");
-  const std::string lon = " (largest real eigenvalue " + shortest(g.max_real_eigenvalue_longitudinal) + " 1/s)";
-  const std::string all = " (largest real eigenvalue " + shortest(g.max_real_eigenvalue) + " 1/s)";
+  const std::string lon = " (largest real eigenvalue " + significant(g.max_real_eigenvalue_longitudinal, 4, kInMessage) + " 1/s)";
+  const std::string all = " (largest real eigenvalue " + significant(g.max_real_eigenvalue, 4, kInMessage) + " 1/s)";
   if (g.stable)
     std::printf("  %-12s stable%s\n", "stability", all.c_str());
   else if (g.stable_longitudinal)

@@ -30,6 +30,7 @@
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/loop/log_layout.h"
 #include "glidetrack/io/sha256.h"
+#include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::app {
@@ -55,32 +56,26 @@ int run_identify(IdentifyOptions opt) {
   const IdentificationConfig config = load_identification_config(opt.file);
   // Synthetic logs are written (one row per control step) and read back: refuse before
   // starting a set whose logs cannot fit.
-  double estimate = 0.0;
+  double rows = 0.0;
   std::string what;
   for (const LogSource& src : config.logs) {
     if (!src.scenario) continue;
-    const double rows = static_cast<double>(control_periods(src.scenario->settings) + 1);
-    estimate += rows * static_cast<double>(CsvLog::max_row_bytes(base_log_columns().size()));
-    what += (what.empty() ? "" : ", ") + src.name + ": " + std::to_string(static_cast<long>(rows)) + " rows";
+    const double log_rows = static_cast<double>(control_periods(src.scenario->settings) + 1);
+    rows += log_rows;
+    what += (what.empty() ? "" : ", ") + src.name + ": " + std::to_string(static_cast<long>(log_rows)) + " rows";
   }
-  if (estimate > static_cast<double>(opt.max_log_bytes))
-    require_log_fits(estimate, opt.max_log_bytes, ConfigNode::load_file(opt.file).at("logs"), "synthetic logs " + what);
+  require_log_fits(
+      rows, base_log_columns().size(), opt.max_log_bytes, [&] { return ConfigNode::load_file(opt.file).at("logs"); },
+      "synthetic logs " + what);
   const fs::path out = prepare_output_dir(opt.out);
 
-  IdentificationProblem problem;
-  problem.start = config.start;
-  problem.parameters = config.parameters;
-  problem.weights = config.weights;
-  problem.replay = config.replay;
-  problem.pso = config.pso;
+  IdentificationProblem problem = identification_problem(config);
   if (opt.threads >= 0) problem.pso.threads = opt.threads;
   if (opt.seed_option->count() > 0) problem.pso.seed = opt.seed;
   RunRecord record("identify", opt.file, out);
   RunInfo& info = record.info();
   info.integrator = integrator_name(IntegratorKind::kRk4);  // every log is replayed with RK4 (trajectory_cost.h)
   info.extra["start_vehicle"] = config.vehicle_file;
-  problem.refinement = config.refinement;
-  problem.identifiability = config.identifiability;
   const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
   try {
     for (const LogSource& src : config.logs) {
@@ -94,9 +89,7 @@ int run_identify(IdentifyOptions opt) {
     }
     ProgressLine progress("identify", "iterations", static_cast<std::size_t>(problem.pso.max_iterations), opt.quiet);
     const IdentificationResult result = identify(problem, [&](const PsoIteration& h) {
-      char detail[64];
-      std::snprintf(detail, sizeof detail, "best cost %.4g", h.best_cost);
-      progress.set(static_cast<std::size_t>(h.iteration), detail);
+      progress.set(static_cast<std::size_t>(h.iteration), "best cost " + significant(h.best_cost, 4));
     });
     progress.finish();
     const double wall = record.elapsed();

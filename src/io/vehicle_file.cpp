@@ -12,6 +12,7 @@
 
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/model/glider_model.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -123,15 +124,6 @@ const Channel kChannels[] = {
     {"tail", "rad", &ActuatorLimits::delta},
     {"rolling_mass", "rad", &ActuatorLimits::gamma},
 };
-
-std::string shortest_repr(double v) {
-  char s[40];
-  for (int p = 15; p <= 17; ++p) {
-    std::snprintf(s, sizeof s, "%.*g", p, v);
-    if (std::strtod(s, nullptr) == v) break;
-  }
-  return s;
-}
 
 std::string quoted(const std::string& text) {
   std::string q = "\"";
@@ -269,7 +261,7 @@ template <std::size_t N>
 void write_fields(std::string& out, const char* section, const Field (&fields)[N], VehicleParams& p) {
   out += std::string(section) + ":\n";
   for (const Field& f : fields) {
-    std::string line = std::string("  ") + f.key + ": {value: " + shortest_repr(f.ref(p)) + ", unit: " + f.unit + "}";
+    std::string line = std::string("  ") + f.key + ": {value: " + shortest_decimal(f.ref(p)) + ", unit: " + f.unit + "}";
     if (*f.comment) {
       if (line.size() < 48) line.append(48 - line.size(), ' ');
       line += std::string("  # ") + f.comment;
@@ -279,7 +271,7 @@ void write_fields(std::string& out, const char* section, const Field (&fields)[N
 }
 
 std::string vector_text(const Eigen::Vector3d& v) {
-  return "[" + shortest_repr(v[0]) + ", " + shortest_repr(v[1]) + ", " + shortest_repr(v[2]) + "]";
+  return "[" + shortest_decimal(v[0]) + ", " + shortest_decimal(v[1]) + ", " + shortest_decimal(v[2]) + "]";
 }
 
 }  // namespace
@@ -341,7 +333,7 @@ VehicleParams read_vehicle(const ConfigNode& node) {
     } catch (const std::invalid_argument& e) {
       const ConfigNode at = node.at("actuators").at("buoyancy").at("min");
       at.fail("expected a net buoyancy the vehicle can reach, got " + at.describe() + ": the ballast mass there is " +
-              shortest_repr(p.actuators.m0.min - p.dry_net_buoyancy()) + " kg and " + e.what());
+              shortest_decimal(p.actuators.m0.min - p.dry_net_buoyancy()) + " kg and " + e.what());
     }
   }
   return p;
@@ -358,14 +350,14 @@ std::string vehicle_file_text(const VehicleParams& p) {
   out += "name: " + quoted(p.name) + "\n";
   if (!p.source.empty()) out += "source: " + quoted(p.source) + "\n";
   out += std::string("mass_model: ") + (rigid ? "rigid_body" : "lumped") + "\n";
-  if (p.length > 0.0) out += "length: {value: " + shortest_repr(p.length) + ", unit: m}\n";
+  if (p.length > 0.0) out += "length: {value: " + shortest_decimal(p.length) + ", unit: m}\n";
   if (rigid) {
     const RigidBodyParams& r = p.rigid;
     out += "body:\n";
-    out += "  hull_mass: {value: " + shortest_repr(r.hull_mass) + ", unit: kg}\n";
+    out += "  hull_mass: {value: " + shortest_decimal(r.hull_mass) + ", unit: kg}\n";
     out += "  hull_com: {value: " + vector_text(r.hull_com) + ", unit: m}\n";
     out += "  hull_inertia: {value: " + vector_text(r.hull_inertia) + ", unit: kg m^2}\n";
-    out += "  volume: {value: " + shortest_repr(r.volume) + ", unit: m^3}\n";
+    out += "  volume: {value: " + shortest_decimal(r.volume) + ", unit: m^3}\n";
     out += "  centre_of_buoyancy: {value: " + vector_text(r.centre_of_buoyancy) + ", unit: m}\n";
     if (!r.damping_linear.isZero(0.0) || !r.damping_quadratic.isZero(0.0))
       out += "  rotational_damping: {linear: {value: " + vector_text(r.damping_linear) +
@@ -383,12 +375,12 @@ std::string vehicle_file_text(const VehicleParams& p) {
     const ChannelLimits& l = p.actuators.*c.limits;
     if (!l.used) continue;
     out += std::string("  ") + c.key + ":\n";
-    out += std::string("    min: {value: ") + shortest_repr(l.min) + ", unit: " + c.unit + "}\n";
-    out += std::string("    max: {value: ") + shortest_repr(l.max) + ", unit: " + c.unit + "}\n";
-    if (std::isfinite(l.rate)) out += std::string("    rate: {value: ") + shortest_repr(l.rate) + ", unit: " + c.unit + "/s}\n";
-    if (l.time_constant > 0.0) out += "    time_constant: {value: " + shortest_repr(l.time_constant) + ", unit: s}\n";
+    out += std::string("    min: {value: ") + shortest_decimal(l.min) + ", unit: " + c.unit + "}\n";
+    out += std::string("    max: {value: ") + shortest_decimal(l.max) + ", unit: " + c.unit + "}\n";
+    if (std::isfinite(l.rate)) out += std::string("    rate: {value: ") + shortest_decimal(l.rate) + ", unit: " + c.unit + "/s}\n";
+    if (l.time_constant > 0.0) out += "    time_constant: {value: " + shortest_decimal(l.time_constant) + ", unit: s}\n";
     if (rigid && std::string(c.key) == "shifting_mass") {
-      out += "    mass: {value: " + shortest_repr(p.rigid.movable_mass) + ", unit: kg}\n";
+      out += "    mass: {value: " + shortest_decimal(p.rigid.movable_mass) + ", unit: kg}\n";
       out += "    rest: {value: " + vector_text(p.rigid.movable_rest) + ", unit: m}\n";
       out += "    inertia: {value: " + vector_text(p.rigid.movable_inertia) + ", unit: kg m^2}\n";
     }

@@ -25,6 +25,14 @@ class LogWriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Logs that a run will write, as its size estimate counts them (CsvLog::max_bytes): `count`
+/// logs of up to `rows` rows of `columns` values each.
+struct LogSet {
+  double count = 0.0;
+  double rows = 0.0;
+  std::size_t columns = 0;
+};
+
 class CsvLog {
  public:
   /// Longest value as written (e.g. "-2.2250738585072014e-308"), without its separator.
@@ -33,6 +41,12 @@ class CsvLog {
   /// the basis of every log-size estimate (docs/reliability.md, "Limits").
   static constexpr std::uint64_t max_row_bytes(std::size_t columns) {
     return static_cast<std::uint64_t>(columns) * (kMaxValueBytes + 1);
+  }
+  /// Upper bound of the bytes that `rows` rows of `columns` values take, in one log or several
+  /// (header lines aside): the one estimate that every command checks against --max-log-size
+  /// before it runs (docs/reliability.md, "Limits"). A double: a refused run may pass 2^64 bytes.
+  static constexpr double max_bytes(double rows, std::size_t columns) {
+    return rows * static_cast<double>(max_row_bytes(columns));
   }
 
   /// Opens `path` and writes the header at once. Throws std::runtime_error if it cannot be
