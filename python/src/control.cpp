@@ -2,6 +2,7 @@
 // Controllers: the proposed and baseline backstepping designs, PID, every preset of a preset
 // file by name, and Python subclasses of Controller.
 #include <cstdint>
+#include <optional>
 
 #include "bindings.h"
 #include "glidetrack/control/backstepping.h"
@@ -96,10 +97,15 @@ py::object deep_copy(const py::object& self, py::dict memo) {
 
 ConfigNode load_presets(const std::string& file) { return ConfigNode::load_file(resolve_config(file, "controllers")); }
 
+// The limits given, or the actuators of the model's vehicle.
+ActuatorLimits limits_or_vehicles(const std::optional<ActuatorLimits>& limits, const GliderModel& model) {
+  return limits ? *limits : model.params().actuators;
+}
+
 std::shared_ptr<Controller> preset(const std::string& name, const GliderModel& model, const std::string& file,
-                                   const ActuatorLimits& limits) {
+                                   const std::optional<ActuatorLimits>& limits) {
   const ConfigNode root = load_presets(file);
-  const std::vector<ControllerSpec> specs = read_controller_presets(root, {name}, limits);
+  const std::vector<ControllerSpec> specs = read_controller_presets(root, {name}, limits_or_vehicles(limits, model));
   return std::shared_ptr<Controller>(make_controller(specs.front(), model));
 }
 
@@ -207,13 +213,14 @@ void bind_control(py::module_& m) {
       py::arg("file") = "simulation",
       "The preset names of a preset file (a path, or a shipped one of config/controllers by name).");
   m.def("controller_preset", &preset, py::arg("name"), py::arg("model"), py::arg("file") = "simulation",
-        py::arg("limits") = ActuatorLimits::paper(), py::keep_alive<0, 2>(),
+        py::arg("limits") = py::none(), py::keep_alive<0, 2>(),
         "The preset `name` of a preset file (e.g. 'proposed', 'baseline', 'pid') as a controller for `model`, "
         "which it keeps alive. ConfigError naming the file, key and line on bad input.");
   m.def(
       "controller_presets",
-      [](const py::object& model_obj, const std::string& file, const ActuatorLimits& limits) {
+      [](const py::object& model_obj, const std::string& file, const std::optional<ActuatorLimits>& given) {
         const GliderModel& model = model_obj.cast<const GliderModel&>();
+        const ActuatorLimits limits = limits_or_vehicles(given, model);
         const ConfigNode root = load_presets(file);
         const ConfigNode all = root.at("controllers");
         if (!all.is_map()) all.fail("expected a map of named controllers, got " + all.describe());
@@ -225,8 +232,9 @@ void bind_control(py::module_& m) {
         }
         return out;
       },
-      py::arg("model"), py::arg("file") = "simulation", py::arg("limits") = ActuatorLimits::paper(),
-      "Every preset of a preset file, {name: controller}, in file order.");
+      py::arg("model"), py::arg("file") = "simulation", py::arg("limits") = py::none(),
+      "Every preset of a preset file, {name: controller}, in file order; limits: the actuators of the model's "
+      "vehicle unless given.");
 }
 
 }  // namespace glidetrack::python

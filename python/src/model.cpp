@@ -88,7 +88,12 @@ void bind_model(py::module_& m) {
 #define GT_FIELD(f) .def_readwrite(#f, &VehicleParams::f)
       GT_FIELD(name) GT_FIELD(m1) GT_FIELD(m2) GT_FIELD(m3) GT_FIELD(J1) GT_FIELD(J2) GT_FIELD(J3) GT_FIELD(m_bar)
       GT_FIELD(m_w) GT_FIELD(r_w3) GT_FIELD(g) GT_FIELD(rho) GT_FIELD(S) GT_FIELD(hydro) GT_FIELD(actuator_map)
+      GT_FIELD(actuators) GT_FIELD(length) GT_FIELD(source)
 #undef GT_FIELD
+      .def_property_readonly(
+          "mass_model",
+          [](const VehicleParams& p) { return p.mass_model == MassModel::kRigidBody ? "rigid_body" : "lumped"; },
+          "'lumped' (the paper's Eq. 2) or 'rigid_body' (hull, movable mass and full added-mass matrix)")
       .def("__getitem__",
            [](const VehicleParams& p, const std::string& name) { return vehicle_parameter(p, vehicle_parameter_index(name)); },
            "A field by name (m1, J2, C_D0, K_q2, ...), as identification and vehicle files name them.")
@@ -110,18 +115,23 @@ void bind_model(py::module_& m) {
     return out;
   }, "(name, unit) of every named vehicle field, in vehicle-file order.");
 
-  copyable(py::class_<ChannelLimits>(m, "ChannelLimits", "Range [min, max] and rate limit of one input channel.")
-      .def(py::init([](double lo, double hi, double rate) { return ChannelLimits{lo, hi, rate}; }), py::arg("min"),
-           py::arg("max"), py::arg("rate"))
+  copyable(py::class_<ChannelLimits>(m, "ChannelLimits",
+                                     "Range [min, max], rate limit and lag of one input channel.")
+      .def(py::init([](double lo, double hi, double rate, double tau) { return ChannelLimits{lo, hi, rate, tau}; }),
+           py::arg("min"), py::arg("max"), py::arg("rate"), py::arg("time_constant") = 0.0)
       .def_readwrite("min", &ChannelLimits::min)
       .def_readwrite("max", &ChannelLimits::max)
-      .def_readwrite("rate", &ChannelLimits::rate));
-  copyable(py::class_<ActuatorLimits>(m, "ActuatorLimits", "Limits of m0 [kg, kg/s], rp1 [m, m/s], delta [rad, rad/s].")
+      .def_readwrite("rate", &ChannelLimits::rate, "maximum |d/dt|, infinite for none")
+      .def_readwrite("time_constant", &ChannelLimits::time_constant, "first-order lag [s], 0 for none")
+      .def_readwrite("used", &ChannelLimits::used, "False for an actuator the vehicle does not have"));
+  copyable(py::class_<ActuatorLimits>(m, "ActuatorLimits",
+                                      "Limits of m0 [kg, kg/s], rp1 [m, m/s], delta [rad, rad/s] and gamma [rad, rad/s].")
       .def(py::init(&ActuatorLimits::paper), "The Sec. 4.1 limits.")
       .def_static("paper", &ActuatorLimits::paper)
       .def_readwrite("m0", &ActuatorLimits::m0)
       .def_readwrite("rp1", &ActuatorLimits::rp1)
       .def_readwrite("delta", &ActuatorLimits::delta)
+      .def_readwrite("gamma", &ActuatorLimits::gamma)
       .def("validate", [](const ActuatorLimits& l) { validate(l); }));
   m.def("actuator_step", &actuator_step, py::arg("limits"), py::arg("achieved"), py::arg("command"), py::arg("dt"),
         "The achieved inputs after dt [s] moving toward the command within range and rate limits.");

@@ -33,7 +33,7 @@ Run tracking_run(const GliderModel& plant, Controller& controller, const Referen
   std::vector<double> rows;
   const TrackingResult r = run_tracking(plant, controller, reference, settings, rows);
   Run out;
-  out.columns = tracking_log_columns();
+  out.columns = tracking_log_columns(settings.sim.limits);
   out.log = columns_dict(out.columns, rows);
   out.result = r.run;
   out.metrics = py::cast(r.metrics);
@@ -45,7 +45,7 @@ Run open_loop(const GliderModel& model, const std::vector<ScheduleRow>& inputs, 
   const InputSchedule schedule(inputs);
   InputSchedule::Cursor cursor = schedule.cursor();
   LogLayout layout;
-  const BaseColumns base = BaseColumns::add(layout);
+  const BaseColumns base = BaseColumns::add(layout, settings.limits);
   LogRow row(layout);
   std::vector<double> rows;
   rows.reserve(static_cast<std::size_t>(control_periods(settings) + 1) * layout.size());
@@ -177,8 +177,10 @@ void bind_simulation(py::module_& m) {
         return py::module_::import("numpy").attr("stack")(cols, py::arg("axis") = 1);
       });
 
-  m.def("tracking_log_columns", &tracking_log_columns);
-  m.def("base_log_columns", &base_log_columns);
+  m.def("tracking_log_columns", &tracking_log_columns, py::arg("limits") = ActuatorLimits::paper(),
+        "The columns of a tracking log of a vehicle with these actuators (delta for a tail, gamma for a rolling mass).");
+  m.def("base_log_columns", &base_log_columns, py::arg("limits") = ActuatorLimits::paper(),
+        "The base columns of a simulation log of a vehicle with these actuators.");
   m.def("run_tracking", &tracking_run, py::arg("plant"), py::arg("controller"), py::arg("reference"),
         py::arg("settings") = TrackingRunSettings{},
         "One closed-loop run of `controller` (built-in or a Python subclass) on `reference` (likewise), the plant "

@@ -42,7 +42,7 @@ int run_simulate(SimulateOptions opt) {
   const InputSchedule schedule(sc.inputs);
 
   LogLayout layout;
-  const BaseColumns base = BaseColumns::add(layout);
+  const BaseColumns base = BaseColumns::add(layout, sc.settings.limits);
   LogRow row(layout);
 
   // The log has one row per control step: refuse a run whose log cannot fit before starting it.

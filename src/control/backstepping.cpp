@@ -15,6 +15,11 @@ void validate(const BacksteppingConfig& c) {
   if (const std::string problem = check_params(c); !problem.empty())
     throw std::invalid_argument("backstepping preset: " + problem);
   validate(c.limits);
+  if (!c.limits.delta.used && c.yaw != YawChannel::kTurnRate)
+    throw std::invalid_argument(std::string("backstepping preset: yaw: ") +
+                                (c.yaw == YawChannel::kSideslip ? "sideslip" : "faithful") +
+                                " steers with a tail, which the vehicle does not have; expected yaw: turn_rate");
+  turn_actuator(c.limits);
 }
 
 namespace {
@@ -39,6 +44,7 @@ BacksteppingController::BacksteppingController(const GliderModel& model, Backste
     : model_(model), config_(std::move(config)) {
   validate(config_);
   gamma_min_ = shallowest_glide_angle(model_.params().hydro, kGlideAlphaMax);
+  turn_ = turn_actuator(config_.limits);
 }
 
 void BacksteppingController::reset() {
@@ -97,7 +103,7 @@ double BacksteppingController::sideslip_delta(const Vector12& x, const ErrorDyna
 
   // Step 2: virtual sway velocity. The yaw moment depends on v2 through beta (C_MY^beta).
   // The Eq. (5) split at the actual state (the full law evaluates it there already).
-  const InputAffineAccel acc = config_.law == BacksteppingLaw::kFull ? ed.accel : model_.input_affine(x);
+  const InputAffineAccel acc = config_.law == BacksteppingLaw::kFull ? ed.accel : model_.input_affine(x, ctx.achieved);
   const double w3_dot_now = acc.drift[5] + acc.B.row(5).dot(w_a);
   const double v2_dot_now = acc.drift[1] + acc.B.row(1).dot(w_a);
   const double h = 1e-6 * V;
@@ -128,7 +134,7 @@ double BacksteppingController::sideslip_delta(const Vector12& x, const ErrorDyna
   return clamp_to_range(config_.limits.delta, delta);
 }
 
-double BacksteppingController::turn_rate_delta(const Vector12& x, const ReferenceSample& ref,
+double BacksteppingController::turn_rate_command(const Vector12& x, const ReferenceSample& ref,
                                                const ErrorDynamics& ed, const ControlContext& ctx) {
   const TurnRateYawGains& g = config_.turn_rate;
   if (x.segment<3>(kV1).norm() < g.v_min) {
@@ -137,7 +143,7 @@ double BacksteppingController::turn_rate_delta(const Vector12& x, const Referenc
   }
   // Steady yaw rate per rad of tail at this state. Where the linearised lateral mode has no
   // steady state (briefly, e.g. through a pitch reversal), the last one stands in.
-  const LateralResponse lat = lateral_response(model_, x, ctx.achieved);
+  const LateralResponse lat = lateral_response(model_, x, ctx.achieved, turn_);
   if (std::abs(lat.psi_rate_gain) > 1e-9) G_ = lat.psi_rate_gain;
   if (!(std::abs(G_) > 1e-9)) return 0.0;
   const double k_psi = std::min(g.k_psi, x.segment<3>(kV1).norm() / g.heading_distance);
@@ -175,14 +181,15 @@ double BacksteppingController::turn_rate_delta(const Vector12& x, const Referenc
       eta_dot = (e[0] * e_dot[1] - e[1] * e_dot[0]) / r2;
     }
   }
-  // The wanted yaw rate, bounded smoothly by the steady rate that tail_budget of the tail
-  // range holds, and the tail angle of the steady lateral response that gives it.
-  const double r_max = std::abs(G_) * g.tail_budget * std::min(-config_.limits.delta.min, config_.limits.delta.max);
+  // The wanted yaw rate, bounded smoothly by the steady rate that tail_budget of the actuator's
+  // range holds, and the actuator position of the steady lateral response that gives it.
+  const ChannelLimits& lim = turn_ == TurnActuator::kTail ? config_.limits.delta : config_.limits.gamma;
+  const double r_max = std::abs(G_) * g.tail_budget * std::min(-lim.min, lim.max);
   const double psi_dot_d = r_max * std::tanh((eta_dot + k_psi * e_psi) / r_max);
-  const double delta = clamp_to_range(config_.limits.delta, psi_dot_d / G_);
+  const double delta = clamp_to_range(lim, psi_dot_d / G_);
   if (g.tail_filter <= 0.0) return delta;
   // First-order filter on the command: estimate noise stays off the servo.
-  if (!tail_ready_) tail_f_ = ctx.achieved.delta;
+  if (!tail_ready_) tail_f_ = turn_input(ctx.achieved, turn_);
   tail_ready_ = true;
   tail_f_ += (1.0 - std::exp(-ctx.period / g.tail_filter)) * (delta - tail_f_);
   return tail_f_;
@@ -205,7 +212,7 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
     r.P_dot[2] += integral_.depth_offset_rate;
     r.P[3] += glide_path_offset(x.x, r);
   }
-  last_ = error_dynamics(model_, x.x, r, config_.errors, options);
+  last_ = error_dynamics(model_, x.x, r, config_.errors, options, ctx.achieved);
   const ErrorDynamics& ed = last_;
   const BacksteppingGains& k = config_.gains;
   const auto& F = ed.F;
@@ -215,11 +222,11 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
                               -ed.f5[1] - k.k2 * ed.zeta[1] - k.k_psi * ed.e_a[1],
                               -ed.f5[2] - k.k3 * ed.zeta[2] - k.k_xi * ed.e_a[2]);
 
-  double delta_cmd = 0.0;
+  double delta_cmd = 0.0, gamma_cmd = 0.0;
   if (config_.yaw == YawChannel::kSideslip) {
     delta_cmd = sideslip_delta(x.x, ed, ctx);
   } else if (config_.yaw == YawChannel::kTurnRate) {
-    delta_cmd = turn_rate_delta(x.x, r, ed, ctx);
+    (turn_ == TurnActuator::kTail ? delta_cmd : gamma_cmd) = turn_rate_command(x.x, r, ed, ctx);
   } else if (simplified) {
     delta_cmd = Gamma[1] / F(1, 2);  // Eq. (19)
   } else {
@@ -238,7 +245,7 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
     const double m0_eff = channel_step(lim.m0, ctx.achieved.m0, m0_cmd, ctx.period);
     rp1_cmd = (Gamma[2] - F(2, 0) * m0_eff - F(2, 2) * delta_eff - F(2, 3) * delta_eff * delta_eff) / F(2, 1);
   }
-  const Input cmd = bounded_command({m0_cmd, rp1_cmd, delta_cmd}, ctx.achieved, lim);
+  const Input cmd = bounded_command({m0_cmd, rp1_cmd, delta_cmd, gamma_cmd}, ctx.achieved, lim);
   if (ig.active() || config_.glide_path.k_i > 0.0) advance_integrators(x.x, ref, ed, cmd, ctx);
   // A state far outside the law's domain can leave a filter or an integrator non-finite; it
   // starts afresh rather than poisoning every later command.

@@ -16,7 +16,7 @@ double bounded(const ChannelLimits& c, double command, double achieved) {
 
 Input bounded_command(const Input& command, const Input& achieved, const ActuatorLimits& limits) {
   return {bounded(limits.m0, command.m0, achieved.m0), bounded(limits.rp1, command.rp1, achieved.rp1),
-          bounded(limits.delta, command.delta, achieved.delta)};
+          bounded(limits.delta, command.delta, achieved.delta), bounded(limits.gamma, command.gamma, achieved.gamma)};
 }
 
 }  // namespace glidetrack

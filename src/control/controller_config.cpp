@@ -76,11 +76,19 @@ ControllerSpec read_controller_spec(const ConfigNode& node, const std::string& n
     spec.pid.name = name;
     read_params(node, spec.pid, {"type"});
     spec.pid.limits = limits;
+    if (!limits.delta.used && !limits.gamma.used)
+      node.fail("expected a vehicle with a tail or a rolling mass for the yaw loop; its actuators have neither");
   } else {
     spec.type = ControllerSpec::Type::kBackstepping;
     spec.backstepping.name = name;
     read_params(node, spec.backstepping, {"type"});
     spec.backstepping.limits = limits;
+    // A yaw channel needs the actuator it steers with.
+    if (!limits.delta.used && !limits.gamma.used)
+      node.fail("expected a vehicle with a tail or a rolling mass to steer with; its actuators have neither");
+    if (!limits.delta.used && spec.backstepping.yaw != YawChannel::kTurnRate)
+      node.at("yaw").fail("expected yaw: turn_rate: the vehicle has no tail, and sideslip and faithful steer with "
+                          "one (turn_rate turns by rolling the movable mass)");
   }
   node.finish();
   return spec;
@@ -116,7 +124,11 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Gl
     if (!c) throw std::runtime_error("controller type '" + spec.registered_type + "' made no controller");
     return c;
   }
-  if (spec.type == ControllerSpec::Type::kPid) return std::make_unique<PidController>(spec.pid);
+  if (spec.type == ControllerSpec::Type::kPid) {
+    const ActuatorLimits& l = spec.pid.limits;
+    if (l.delta.used || !l.gamma.used) return std::make_unique<PidController>(spec.pid);
+    return std::make_unique<PidController>(spec.pid, roll_turn_signs(model));
+  }
   return std::make_unique<BacksteppingController>(model, spec.backstepping);
 }
 

@@ -23,7 +23,7 @@ void channels(const TrackingErrorsT<T>& e, T out[3]) {
 }  // namespace
 
 ErrorDynamics error_dynamics(const GliderModel& model, const Vector12& x_in, const ReferenceSample& ref,
-                             const ErrorSettings& settings, const ErrorDynamicsOptions& options) {
+                             const ErrorSettings& settings, const ErrorDynamicsOptions& options, const Input& at) {
   Vector12 x = x_in;
   if (options.assume_level) x[kPhi] = 0.0;
   const double phi = x[kPhi], theta = x[kTheta], psi = x[kPsi];
@@ -50,7 +50,7 @@ ErrorDynamics error_dynamics(const GliderModel& model, const Vector12& x_in, con
 
   // Pose accelerations q_ddot = q_ddot_0 + sum_j w_j q_ddot_j, from the input-affine
   // accelerations of Eq. (5): b_ddot = R (w x v + v_dot), Psi_ddot = S_dot w + S w_dot.
-  const InputAffineAccel acc = model.input_affine(x);
+  const InputAffineAccel acc = model.input_affine(x, at);
   const Eigen::Matrix<D1, 3, 3> S_d = euler_rate_matrix(D1(phi, q_dot[3]), D1(theta, q_dot[4]));
   Eigen::Vector3d S_dot_w;
   for (int r = 0; r < 3; ++r) S_dot_w[r] = S_d(r, 0).b * w[0] + S_d(r, 1).b * w[1] + S_d(r, 2).b * w[2];

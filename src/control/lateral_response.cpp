@@ -4,10 +4,17 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 namespace glidetrack {
 
-LateralResponse lateral_response(const GliderModel& model, const Vector12& x, const Input& u) {
+TurnActuator turn_actuator(const ActuatorLimits& limits) {
+  if (limits.delta.used) return TurnActuator::kTail;
+  if (limits.gamma.used) return TurnActuator::kRollingMass;
+  throw std::invalid_argument("the vehicle has neither a tail nor a rolling mass to turn with");
+}
+
+LateralResponse lateral_response(const GliderModel& model, const Vector12& x, const Input& u, TurnActuator a) {
   LateralResponse r;
   constexpr int kLat[4] = {kV2, kW1, kW3, kPhi};
   Vector12 f0, f1;
@@ -21,10 +28,22 @@ LateralResponse lateral_response(const GliderModel& model, const Vector12& x, co
     model.derivative(xp, u, f1);
     for (int i = 0; i < 4; ++i) r.A(i, j) = (f1[kLat[i]] - f0[kLat[i]]) / h;
   }
-  const InputAffineAccel acc = model.input_affine(x);
-  // d/d(delta) of B * [m0, rp1, delta, delta^2]: the delta column plus 2 delta times the delta^2 column.
-  const Eigen::Matrix<double, 6, 1> db = acc.B.col(2) + 2.0 * u.delta * acc.B.col(3);
-  r.b << db[1], db[3], db[5], 0.0;  // body accelerations are [v_dot (0..2); w_dot (3..5)]
+  if (a == TurnActuator::kTail) {
+    const InputAffineAccel acc = model.input_affine(x, u);
+    // d/d(delta) of B * [m0, rp1, delta, delta^2]: the delta column plus 2 delta times the delta^2 column.
+    const Eigen::Matrix<double, 6, 1> db = acc.B.col(2) + 2.0 * u.delta * acc.B.col(3);
+    r.b << db[1], db[3], db[5], 0.0;  // body accelerations are [v_dot (0..2); w_dot (3..5)]
+  } else {
+    // gamma moves the movable mass's weight and the mass matrix: a central difference.
+    constexpr double h = 1e-6;
+    Input up = u, um = u;
+    up.gamma += h;
+    um.gamma -= h;
+    Vector12 fp, fm;
+    model.derivative(x, up, fp);
+    model.derivative(x, um, fm);
+    for (int i = 0; i < 4; ++i) r.b[i] = (fp[kLat[i]] - fm[kLat[i]]) / (2.0 * h);
+  }
 
   const Eigen::Vector4cd ev = r.A.eigenvalues();
   r.stable = (ev.real().array() < 0.0).all();

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
@@ -27,7 +30,24 @@ double pid_update(const PidGains& g, const ChannelLimits& limits, double sign, d
   return sign * (g.kp * error + g.ki * integral + g.kd * derivative);
 }
 
-PidController::PidController(PidConfig config) : config_(std::move(config)) { validate(config_); }
+RollTurnSigns roll_turn_signs(const GliderModel& model) {
+  RollTurnSigns s;
+  for (double gamma : {-30.0 * kRadPerDeg, 30.0 * kRadPerDeg}) {
+    const SteadyGlideResult g = inverse_steady_glide(model, gamma, 0.3);
+    if (!g) throw std::invalid_argument("no steady glide at " + std::string(gamma < 0 ? "-30" : "+30") +
+                                        " deg to take the sign of the roll's turn from: " + g.reason);
+    const double G = lateral_response(model, g.glide->state(Eigen::Vector3d::Zero(), 0.0), g.glide->input(),
+                                      TurnActuator::kRollingMass)
+                         .psi_rate_gain;
+    if (!(G != 0.0)) throw std::invalid_argument("the rolling mass has no steady turning response on the steady glide");
+    (gamma < 0 ? s.descending : s.climbing) = G > 0.0 ? 1.0 : -1.0;
+  }
+  return s;
+}
+
+PidController::PidController(PidConfig config, RollTurnSigns roll) : config_(std::move(config)), roll_(roll) {
+  validate(config_);
+}
 
 void PidController::reset() {
   yaw_ = pitch_ = depth_ = PidLoopState{};
@@ -51,7 +71,14 @@ Input PidController::compute(const State& s, const ReferenceSample& ref, double 
   Input u;
   u.m0 = loop(depth_, config_.depth, config_.limits.m0, +1.0, e.e_z, false);
   u.rp1 = loop(pitch_, config_.pitch, config_.limits.rp1, -1.0, e.e_theta, false);
-  u.delta = loop(yaw_, config_.yaw, config_.limits.delta, -1.0, e.e_psi, true);
+  if (config_.limits.delta.used || !config_.limits.gamma.used) {
+    u.delta = loop(yaw_, config_.yaw, config_.limits.delta, -1.0, e.e_psi, true);
+  } else {
+    // Sinking (down the flight path) or rising: the sign of the depth rate R v.
+    const double sink = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1))[2];
+    u.gamma = loop(yaw_, config_.yaw, config_.limits.gamma, sink >= 0.0 ? roll_.descending : roll_.climbing, e.e_psi,
+                   true);
+  }
   // An error too large to difference leaves the loop's memory non-finite; it starts afresh.
   for (PidLoopState* st : {&depth_, &pitch_, &yaw_})
     if (!std::isfinite(st->previous_error)) *st = PidLoopState{};

@@ -20,7 +20,7 @@ CsvTable synthetic_log(const Scenario& scenario, const SyntheticLogOptions& opti
   InputSchedule::Cursor cursor = schedule.cursor();
 
   LogLayout layout;
-  const BaseColumns base = BaseColumns::add(layout);
+  const BaseColumns base = BaseColumns::add(layout, scenario.settings.limits);
   LogRow row(layout);
   CsvTable table;
   std::vector<std::size_t> keep;  // the columns of the base row the log holds

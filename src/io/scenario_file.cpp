@@ -149,6 +149,32 @@ SimulationSettings read_simulation_settings(const ConfigNode& node, const Actuat
   return s;
 }
 
+std::string input_keys(const ActuatorLimits& actuators) {
+  std::string k = "m0, rp1";
+  if (actuators.delta.used) k += ", delta";
+  if (actuators.gamma.used) k += ", gamma";
+  return k;
+}
+
+Input read_inputs(const ConfigNode& node, const ActuatorLimits& actuators, const std::vector<std::string>& others) {
+  if (!node.is_map()) node.fail("expected a map {" + input_keys(actuators) + "}, got " + node.describe());
+  std::vector<std::string> keys = others;
+  for (const char* k : {"m0", "rp1", "delta", "gamma"}) keys.emplace_back(k);
+  node.allow_keys(keys);
+  // An input of an actuator the vehicle does not have is a mistake, not a value to ignore.
+  if (!actuators.delta.used && node.has("delta"))
+    node.at("delta").fail("expected no delta: the vehicle has no tail (its inputs are " + input_keys(actuators) + ")");
+  if (!actuators.gamma.used && node.has("gamma"))
+    node.at("gamma").fail("expected no gamma: the vehicle has no rolling mass (its inputs are " +
+                          input_keys(actuators) + ")");
+  Input u;
+  u.m0 = node.get_double("m0");
+  u.rp1 = node.get_double("rp1");
+  if (actuators.delta.used) u.delta = node.get_double("delta");
+  if (actuators.gamma.used) u.gamma = node.get_double("gamma");
+  return u;
+}
+
 InitialCondition read_initial_state(const ConfigNode& node, const GliderModel& model) {
   if (!node.is_map()) node.fail("expected a map (steady_glide or an explicit state), got " + node.describe());
   node.allow_keys({"steady_glide", "position", "psi", "euler", "v_body", "w_body", "inputs"});
@@ -180,35 +206,31 @@ InitialCondition read_initial_state(const ConfigNode& node, const GliderModel& m
     ic.x.segment<3>(6) = node.get_vector3("v_body");
     ic.x.segment<3>(9) = node.get_vector3("w_body");
     const ConfigNode u = node.at("inputs");
-    if (!u.is_map()) u.fail("expected a map {m0, rp1, delta}, got " + u.describe());
-    u.allow_keys({"m0", "rp1", "delta"});
-    ic.achieved = Input{u.get_double("m0"), u.get_double("rp1"), u.get_double("delta")};
+    ic.achieved = read_inputs(u, model.params().actuators);
     u.finish();
   }
   node.finish();
   return ic;
 }
 
-std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node) {
-  if (!node.is_sequence()) node.fail("expected a sequence of rows {t, m0, rp1, delta}, got " + node.describe());
+std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node, const ActuatorLimits& actuators) {
+  const std::string row_form = "{t, " + input_keys(actuators) + "}";
+  if (!node.is_sequence()) node.fail("expected a sequence of rows " + row_form + ", got " + node.describe());
   const std::vector<ConfigNode> rows = node.elements();
-  if (rows.empty()) node.fail("expected at least one row {t, m0, rp1, delta}, got an empty sequence");
+  if (rows.empty()) node.fail("expected at least one row " + row_form + ", got an empty sequence");
   std::vector<ScheduleRow> out;
   out.reserve(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ConfigNode& r = rows[i];
-    if (!r.is_map()) r.fail("expected a row {t, m0, rp1, delta}, got " + r.describe());
-    r.allow_keys({"t", "m0", "rp1", "delta"});
+    if (!r.is_map()) r.fail("expected a row " + row_form + ", got " + r.describe());
     ScheduleRow row;
+    row.u = read_inputs(r, actuators, {"t"});
     row.t = r.get_double("t");
     if (i == 0 && row.t != 0.0) r.at("t").fail("expected 0 (the schedule starts at t = 0), got " + r.at("t").describe());
     if (i > 0 && !(row.t > out.back().t))
       r.at("t").fail("expected a time greater than " + rows[i - 1].path() +
                      ".t = " + significant(out.back().t, 6, kInMessage) + " s (times strictly increase), got " +
                      r.at("t").describe());
-    row.u.m0 = r.get_double("m0");
-    row.u.rp1 = r.get_double("rp1");
-    row.u.delta = r.get_double("delta");
     r.finish();
     out.push_back(row);
   }
@@ -229,7 +251,7 @@ Scenario read_scenario(const ConfigNode& root) {
   const GliderModel model(sc.vehicle);
   const ConfigNode init = root.at("initial_state");
   sc.initial = read_initial_state(init, model);
-  sc.inputs = read_input_schedule(root.at("inputs"));
+  sc.inputs = read_input_schedule(root.at("inputs"), sc.vehicle.actuators);
   root.finish();
 
   // The actuators cannot start outside their range.
@@ -242,7 +264,8 @@ Scenario read_scenario(const ConfigNode& root) {
     const ConfigNode u = init.at("inputs");
     require_in_range(u.at("m0"), sc.initial.achieved.m0, lim.m0, "m0", "kg");
     require_in_range(u.at("rp1"), sc.initial.achieved.rp1, lim.rp1, "rp1", "m");
-    require_in_range(u.at("delta"), sc.initial.achieved.delta, lim.delta, "delta", "rad");
+    if (lim.delta.used) require_in_range(u.at("delta"), sc.initial.achieved.delta, lim.delta, "delta", "rad");
+    if (lim.gamma.used) require_in_range(u.at("gamma"), sc.initial.achieved.gamma, lim.gamma, "gamma", "rad");
   }
   // A row after the end of the run would never act: almost certainly a mistake.
   const std::vector<ConfigNode> rows = root.at("inputs").elements();

@@ -32,24 +32,27 @@ void StateColumns::fill(double* row, const Vector12& x) const {
   for (int i = 0; i < 12; ++i) row[at[static_cast<std::size_t>(i)]] = x[i];
 }
 
-InputColumns InputColumns::add(LogLayout& layout, const std::string& prefix, const std::string& suffix) {
+InputColumns InputColumns::add(LogLayout& layout, const std::string& prefix, const std::string& suffix,
+                               const ActuatorLimits& limits) {
   InputColumns c;
-  for (std::size_t i = 0; i < 3; ++i) c.at[i] = layout.add(prefix + kInputNames[i] + suffix);
+  const bool has[4] = {true, true, limits.delta.used, limits.gamma.used};
+  for (std::size_t i = 0; i < 4; ++i)
+    if (has[i]) c.at[i] = layout.add(prefix + kInputNames[i] + suffix);
   return c;
 }
 
 void InputColumns::fill(double* row, const Input& u) const {
-  row[at[0]] = u.m0;
-  row[at[1]] = u.rp1;
-  row[at[2]] = u.delta;
+  const double v[4] = {u.m0, u.rp1, u.delta, u.gamma};
+  for (std::size_t i = 0; i < 4; ++i)
+    if (at[i] != kAbsent) row[at[i]] = v[i];
 }
 
-BaseColumns BaseColumns::add(LogLayout& layout) {
+BaseColumns BaseColumns::add(LogLayout& layout, const ActuatorLimits& limits) {
   BaseColumns c;
   c.t = layout.add("t");
   c.state = StateColumns::add(layout);
-  c.achieved = InputColumns::add(layout, "", "");
-  c.command = InputColumns::add(layout, "", "_cmd");
+  c.achieved = InputColumns::add(layout, "", "", limits);
+  c.command = InputColumns::add(layout, "", "_cmd", limits);
   return c;
 }
 
@@ -126,15 +129,15 @@ void CurrentColumns::fill(double* row, const Eigen::Vector3d& c) const {
   for (std::size_t i = 0; i < 3; ++i) row[at[i]] = c[static_cast<Eigen::Index>(i)];
 }
 
-std::vector<std::string> base_log_columns() {
+std::vector<std::string> base_log_columns(const ActuatorLimits& limits) {
   LogLayout l;
-  BaseColumns::add(l);
+  BaseColumns::add(l, limits);
   return l.names();
 }
 
-std::vector<std::string> tracking_log_columns() {
+std::vector<std::string> tracking_log_columns(const ActuatorLimits& limits) {
   LogLayout l;
-  BaseColumns::add(l);
+  BaseColumns::add(l, limits);
   TrackingColumns::add(l);
   return l.names();
 }

@@ -446,7 +446,7 @@ SteadyTurnResult solve_steady_turn(const GliderModel& model, const Input& u, int
   }
   const double tolerance = 1e-9 * std::max(1.0, g.V * g.V);
   if (!(residual < tolerance) || !y.allFinite() || !(y[0] > 0.0) || !(std::abs(y[4]) < kHalfPi)) {
-    out.reason = fmt("Newton's method found no steady turn (residual %.3g)", residual);
+    out.reason = "Newton's method found no steady turn (residual " + significant(residual, 3, kInMessage) + ")";
     return out;
   }
   SteadyTurn t;

@@ -7,6 +7,7 @@ namespace glidetrack {
 
 void ActuatorUseAccumulator::add_channel(Channel& c, const ChannelLimits& lim, double value, double previous,
                                          double dt) {
+  if (!lim.used) return;
   const double span = lim.max - lim.min;
   if (value >= lim.max - 1e-9 * span || value <= lim.min + 1e-9 * span) ++c.at_limit;
   if (samples_ == 0) return;
@@ -26,6 +27,7 @@ void ActuatorUseAccumulator::add(double t, const Input& u) {
   add_channel(m0_, limits_.m0, u.m0, previous_.m0, dt);
   add_channel(rp1_, limits_.rp1, u.rp1, previous_.rp1, dt);
   add_channel(delta_, limits_.delta, u.delta, previous_.delta, dt);
+  add_channel(gamma_, limits_.gamma, u.gamma, previous_.gamma, dt);
   previous_ = u;
   t_last_ = t;
   ++samples_;
@@ -45,7 +47,7 @@ ChannelUse ActuatorUseAccumulator::channel_result(const Channel& c) const {
 }
 
 ActuatorUse ActuatorUseAccumulator::result() const {
-  return {channel_result(m0_), channel_result(rp1_), channel_result(delta_)};
+  return {channel_result(m0_), channel_result(rp1_), channel_result(delta_), channel_result(gamma_)};
 }
 
 }  // namespace glidetrack

@@ -23,15 +23,25 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Glide angles of the shapes that are meant to be flyable are drawn steeper than the flattest
-// steady glide of the Table 1 vehicle (32.9 deg descending, 38.6 deg climbing,
-// docs/references.md), and their pitch is the pitch of that steady glide on the controllers'
-// model, so that a reference asks for a pose the model can hold while flying it.
-constexpr double kDescentMin = 36.0 * kRadPerDeg, kDescentMax = 55.0 * kRadPerDeg;
-constexpr double kClimbMin = 41.0 * kRadPerDeg, kClimbMax = 55.0 * kRadPerDeg;
+// Glide angles of the shapes that are meant to be flyable are drawn from the benchmark's
+// ReferenceScale: by default steeper than the flattest steady glide of the Table 1 vehicle
+// (32.9 deg descending, 38.6 deg climbing, docs/references.md). Their pitch is the pitch of
+// that steady glide on the controllers' model, so that a reference asks for a pose the model
+// can hold while flying it. Distances below are the Miniglider's, scaled by the benchmark's
+// length_scale, speeds by its speed_scale and durations by their ratio.
 constexpr double kStartDepth = 1.0;  // [m] the shallowest point of the open-water shapes
 constexpr double kTankDepth = 0.5;   // [m] the mean depth of the tank-scale shapes
 constexpr double kTurnHalfWidth = 8.0;  // [s] a yo-yo or waypoint path turns within twice this
+
+// The benchmark's scale while a case is drawn.
+struct Scale {
+  const ReferenceScale& s;
+  double length(double d) const { return s.length * d; }
+  double speed(double v) const { return s.speed * v; }
+  double time(double t) const { return s.length / s.speed * t; }
+  double descent(Rng& rng) const { return -rng.uniform(s.descent_min, s.descent_max); }
+  double climb(Rng& rng) const { return rng.uniform(s.climb_min, s.climb_max); }
+};
 
 // Pitch of the steady glide at glide angle gamma (< 0 descending) and speed V; gamma itself
 // (alpha = 0) where the model has none.
@@ -40,8 +50,6 @@ double steady_pitch(const GliderModel& model, double gamma, double V) {
   return r ? r.glide->theta : gamma;
 }
 
-double draw_descent(Rng& rng) { return -rng.uniform(kDescentMin, kDescentMax); }
-double draw_climb(Rng& rng) { return rng.uniform(kClimbMin, kClimbMax); }
 const char* turn_name(double sense) { return sense > 0 ? "right" : "left"; }  // NED: +psi turns right
 
 std::string text(const char* format, ...) __attribute__((format(printf, 1, 2)));
@@ -59,14 +67,15 @@ struct Drawn {
   std::string description;
 };
 
-Drawn draw_straight(const GliderModel& model, Rng& rng, double T) {
+Drawn draw_straight(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
   const double psi = rng.uniform(0.0, 2 * kPi);
   const bool descending = rng.uniform() < 0.5;
-  const double gamma = descending ? draw_descent(rng) : draw_climb(rng);
-  const double V = rng.uniform(0.03, 0.06);
+  const double gamma = descending ? sc.descent(rng) : sc.climb(rng);
+  const double V = sc.speed(rng.uniform(0.03, 0.06));
   const double u = V * std::cos(gamma), w = -V * std::sin(gamma);  // horizontal speed, depth rate
+  const double top = sc.length(kStartDepth);
   LinearGlideParams p;
-  p.p0 = Eigen::Vector3d(0.0, 0.0, descending ? kStartDepth : kStartDepth - w * T);
+  p.p0 = Eigen::Vector3d(0.0, 0.0, descending ? top : top - w * T);
   p.velocity = Eigen::Vector3d(u * std::cos(psi), u * std::sin(psi), w);
   p.theta = steady_pitch(model, gamma, V);
   return {std::make_shared<LinearGlide>(p, "straight"),
@@ -84,9 +93,10 @@ struct Leg {
   double theta = 0.0;                             // [rad]
 };
 
-std::shared_ptr<const Reference> legs_reference(const std::vector<Leg>& legs, double top, const char* name) {
-  constexpr double kKnotSpacing = 2.0;   // [s]
-  constexpr double kIntegrationStep = 0.02;  // [s]
+std::shared_ptr<const Reference> legs_reference(const Scale& sc, const std::vector<Leg>& legs, double top,
+                                                const char* name) {
+  const double kKnotSpacing = sc.time(2.0);        // [s]
+  const double kIntegrationStep = sc.time(0.02);   // [s]
   double shortest = kInf, total = 0.0;
   std::vector<double> junction;
   for (const Leg& l : legs) {
@@ -95,7 +105,7 @@ std::shared_ptr<const Reference> legs_reference(const std::vector<Leg>& legs, do
     junction.push_back(total);
   }
   junction.pop_back();
-  const double h = std::min(kTurnHalfWidth, shortest / 4.0);
+  const double h = std::min(sc.time(kTurnHalfWidth), shortest / 4.0);
   auto velocity_pitch = [&](double t, Eigen::Vector3d& v, double& th) {
     std::size_t i = 0;
     while (i < junction.size() && t >= junction[i]) ++i;
@@ -140,11 +150,11 @@ std::shared_ptr<const Reference> legs_reference(const std::vector<Leg>& legs, do
 }
 
 // A yo-yo: descending and climbing legs at constant horizontal speed and heading.
-Drawn draw_yoyo(const GliderModel& model, Rng& rng, double T) {
+Drawn draw_yoyo(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
   const double psi = rng.uniform(0.0, 2 * kPi);
-  const double u = rng.uniform(0.025, 0.04);
-  const double gd = draw_descent(rng), ga = draw_climb(rng);
-  const double period = rng.uniform(200.0, 500.0);
+  const double u = sc.speed(rng.uniform(0.025, 0.04));
+  const double gd = sc.descent(rng), ga = sc.climb(rng);
+  const double period = sc.time(rng.uniform(200.0, 500.0));
   const bool start_down = rng.uniform() < 0.5;
   const double td = period * std::tan(ga) / (std::tan(-gd) + std::tan(ga));  // descent leg [s]
   const double amplitude = u * std::tan(-gd) * td;
@@ -158,18 +168,18 @@ Drawn draw_yoyo(const GliderModel& model, Rng& rng, double T) {
     legs.push_back(d ? down : up);
     t += legs.back().duration;
   }
-  return {legs_reference(legs, kStartDepth, "yoyo"),
+  return {legs_reference(sc, legs, sc.length(kStartDepth), "yoyo"),
           text("yoyo period %.0f s depth %.2f m descent %.1f deg climb %.1f deg at %.3f m/s heading %.0f deg", period,
                amplitude, -gd / kRadPerDeg, ga / kRadPerDeg, u, psi / kRadPerDeg)};
 }
 
 // The sawtooth-like profile of Sec. 4.2 (Fig. 5), with its period, amplitude, speed and
 // heading drawn: z_d = z0 - A cos(w t), theta_d = -theta_A sin(w t).
-Drawn draw_sawtooth(const GliderModel& model, Rng& rng, double) {
+Drawn draw_sawtooth(const GliderModel& model, const Scale& sc, Rng& rng, double) {
   const double psi = rng.uniform(0.0, 2 * kPi);
-  const double u = rng.uniform(0.02, 0.04);
-  const double period = rng.uniform(120.0, 360.0);
-  const double A = rng.uniform(0.5, 3.0);
+  const double u = sc.speed(rng.uniform(0.02, 0.04));
+  const double period = sc.time(rng.uniform(120.0, 360.0));
+  const double A = sc.length(rng.uniform(0.5, 3.0));
   const double omega = 2 * kPi / period;
   const double gamma_max = std::atan2(A * omega, u);
   const double theta_a =
@@ -177,7 +187,7 @@ Drawn draw_sawtooth(const GliderModel& model, Rng& rng, double) {
   SinusoidAxes ax;
   ax[0].rate = u * std::cos(psi);
   ax[1].rate = u * std::sin(psi);
-  ax[2].offset = kStartDepth + A;
+  ax[2].offset = sc.length(kStartDepth) + A;
   ax[2].cos_amplitude = -A;
   ax[2].omega = omega;
   ax[3].sin_amplitude = -theta_a;
@@ -186,12 +196,12 @@ Drawn draw_sawtooth(const GliderModel& model, Rng& rng, double) {
           text("sawtooth period %.0f s amplitude %.2f m at %.3f m/s heading %.0f deg", period, A, u, psi / kRadPerDeg)};
 }
 
-Drawn draw_helix(const GliderModel& model, Rng& rng, double) {
-  const double R = rng.uniform(3.0, 12.0);
-  const double u = rng.uniform(0.025, 0.045);
+Drawn draw_helix(const GliderModel& model, const Scale& sc, Rng& rng, double) {
+  const double R = sc.length(rng.uniform(3.0, 12.0));
+  const double u = sc.speed(rng.uniform(0.025, 0.045));
   const double sense = rng.uniform() < 0.5 ? 1.0 : -1.0;
   const double phase = rng.uniform(0.0, 2 * kPi);
-  const double gd = draw_descent(rng);
+  const double gd = sc.descent(rng);
   const double omega = u / R;
   SinusoidAxes ax;
   ax[0].cos_amplitude = R;
@@ -200,7 +210,7 @@ Drawn draw_helix(const GliderModel& model, Rng& rng, double) {
   ax[1].sin_amplitude = sense * R;
   ax[1].omega = omega;
   ax[1].phase = phase;
-  ax[2].offset = kStartDepth;
+  ax[2].offset = sc.length(kStartDepth);
   ax[2].rate = u * std::tan(-gd);
   ax[3].offset = steady_pitch(model, gd, u / std::cos(gd));
   return {std::make_shared<SinusoidalReference>(ax, "helix"),
@@ -209,9 +219,9 @@ Drawn draw_helix(const GliderModel& model, Rng& rng, double) {
 }
 
 // Legs of equal duration, each turning by 20-120 deg to either side and descending or climbing.
-Drawn draw_waypoints(const GliderModel& model, Rng& rng, double T) {
+Drawn draw_waypoints(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
   const int n = 3 + static_cast<int>(rng.uniform() * 3.0);
-  const double u = rng.uniform(0.025, 0.04);
+  const double u = sc.speed(rng.uniform(0.025, 0.04));
   double psi = rng.uniform(0.0, 2 * kPi);
   std::vector<Leg> legs;
   int climbs = 0, turns_right = 0;
@@ -223,61 +233,91 @@ Drawn draw_waypoints(const GliderModel& model, Rng& rng, double T) {
     }
     const bool climb = i > 0 && rng.uniform() < 0.4;
     climbs += climb ? 1 : 0;
-    const double gamma = climb ? draw_climb(rng) : draw_descent(rng);
+    const double gamma = climb ? sc.climb(rng) : sc.descent(rng);
     legs.push_back({T / n, Eigen::Vector3d(u * std::cos(psi), u * std::sin(psi), -u * std::tan(gamma)),
                     steady_pitch(model, gamma, u / std::cos(gamma))});
   }
-  return {legs_reference(legs, kStartDepth, "waypoints"),
+  return {legs_reference(sc, legs, sc.length(kStartDepth), "waypoints"),
           text("waypoints %d legs of %.0f s at %.3f m/s with %d right and %d left turns and %d climbs", n, T / n, u,
                turns_right, n - 1 - turns_right, climbs)};
 }
 
 // The depth and pitch of the tank experiments (Eq. 21, 22): a yo-yo about kTankDepth,
 // nose down exactly while descending.
-void draw_tank_depth(Rng& rng, SinusoidAxis& z, SinusoidAxis& theta) {
-  const double Az = rng.uniform(0.1, 0.3);
-  const double omega = 2 * kPi / rng.uniform(60.0, 120.0);
-  z.offset = kTankDepth;
+void draw_tank_depth(const Scale& sc, Rng& rng, SinusoidAxis& z, SinusoidAxis& theta) {
+  const double Az = sc.length(rng.uniform(0.1, 0.3));
+  const double omega = 2 * kPi / sc.time(rng.uniform(60.0, 120.0));
+  z.offset = sc.length(kTankDepth);
   z.cos_amplitude = -Az;
   z.omega = omega;
   theta.sin_amplitude = -rng.uniform(20.0, 35.0) * kRadPerDeg;
   theta.omega = omega;
 }
 
-Drawn draw_figure_eight(const GliderModel&, Rng& rng, double) {
+Drawn draw_figure_eight(const GliderModel&, const Scale& sc, Rng& rng, double) {
   LissajousParams p;
   const double sx = rng.uniform() < 0.5 ? 1.0 : -1.0, sy = rng.uniform() < 0.5 ? 1.0 : -1.0;
-  p.amplitude = Eigen::Vector2d(sx * rng.uniform(1.0, 1.8), sy * rng.uniform(0.8, 1.4));
-  const double period = rng.uniform(360.0, 600.0);
+  p.amplitude = Eigen::Vector2d(sx * sc.length(rng.uniform(1.0, 1.8)), sy * sc.length(rng.uniform(0.8, 1.4)));
+  const double period = sc.time(rng.uniform(360.0, 600.0));
   p.omega = 2 * kPi / period;
   p.phase = rng.uniform(0.0, 2 * kPi);
-  draw_tank_depth(rng, p.z, p.theta);
+  draw_tank_depth(sc, rng, p.z, p.theta);
   return {std::make_shared<LissajousReference>(p, "figure_eight"),
           text("figure-eight %.2f x %.2f m period %.0f s", std::abs(p.amplitude[0]) * 2, std::abs(p.amplitude[1]),
                period)};
 }
 
-Drawn draw_ellipse(const GliderModel&, Rng& rng, double) {
-  const double a = rng.uniform(1.0, 1.8), b = rng.uniform(0.6, 1.2);
+Drawn draw_ellipse(const GliderModel&, const Scale& sc, Rng& rng, double) {
+  const double a = sc.length(rng.uniform(1.0, 1.8)), b = sc.length(rng.uniform(0.6, 1.2));
   const double tilt = rng.uniform(0.0, kPi);
   const double sense = rng.uniform() < 0.5 ? 1.0 : -1.0;
-  const double period = rng.uniform(240.0, 540.0);
+  const double period = sc.time(rng.uniform(240.0, 540.0));
   const double phase = rng.uniform(0.0, 2 * kPi);
   SinusoidAxes ax;
   // [x; y] = R(tilt) [a cos(w t + phase); sense b sin(w t + phase)]
   ax[0] = {0.0, 0.0, a * std::cos(tilt), -sense * b * std::sin(tilt), 2 * kPi / period, phase};
   ax[1] = {0.0, 0.0, a * std::sin(tilt), sense * b * std::cos(tilt), 2 * kPi / period, phase};
-  draw_tank_depth(rng, ax[2], ax[3]);
+  draw_tank_depth(sc, rng, ax[2], ax[3]);
   return {std::make_shared<SinusoidalReference>(ax, "ellipse"),
           text("ellipse %.2f x %.2f m tilted %.0f deg period %.0f s turning %s", 2 * a, 2 * b, tilt / kRadPerDeg,
                period, turn_name(sense))};
 }
 
+// An ocean glider's dive cycle: from the top depth down by 50-200 m (the scale's dive_depth) at
+// a drawn glide angle and back up at another, at one speed and heading, for the whole run.
+Drawn draw_dive(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
+  const double psi = rng.uniform(0.0, 2 * kPi);
+  const double V = sc.speed(rng.uniform(0.03, 0.06));
+  const double gd = sc.descent(rng), ga = sc.climb(rng);
+  const double D = rng.uniform(sc.s.dive_min, sc.s.dive_max);
+  const Eigen::Vector2d dir(std::cos(psi), std::sin(psi));
+  const double ud = V * std::cos(gd), ua = V * std::cos(ga);
+  const Leg down{D / (V * std::sin(-gd)), Eigen::Vector3d(ud * dir[0], ud * dir[1], -V * std::sin(gd)),
+                 steady_pitch(model, gd, V)};
+  const Leg up{D / (V * std::sin(ga)), Eigen::Vector3d(ua * dir[0], ua * dir[1], -V * std::sin(ga)),
+               steady_pitch(model, ga, V)};
+  std::vector<Leg> legs;
+  double t = 0.0;
+  for (bool d = true; t < T; d = !d) {
+    legs.push_back(d ? down : up);
+    t += legs.back().duration;
+  }
+  return {legs_reference(sc, legs, sc.length(kStartDepth), "dive"),
+          text("dive %.0f m descent %.1f deg climb %.1f deg at %.3f m/s heading %.0f deg", D, -gd / kRadPerDeg,
+               ga / kRadPerDeg, V, psi / kRadPerDeg)};
+}
+
 bool is_hydrodynamic(const std::string& name) { return name.rfind("C_", 0) == 0 || name.rfind("K_q", 0) == 0; }
 
 // The spread of the factor of one parameter (0 for fields that are not drawn).
-double spread_of(const CaseDraws& d, const std::string& name) {
+double spread_of(const CaseDraws& d, const VehicleParameterInfo& info) {
+  const std::string name = info.name;
   if (is_hydrodynamic(name)) return d.hydrodynamics;
+  if (info.scope == ParameterScope::kRigidBody) {
+    if (name.rfind("hull_J", 0) == 0) return d.inertias;
+    if (name == "hull_com_z") return d.r_w3;
+    return d.masses;  // the added masses
+  }
   if (name == "m1" || name == "m2" || name == "m3" || name == "m_bar") return d.masses;
   if (name == "J1" || name == "J2" || name == "J3") return d.inertias;
   if (name == "m_w") return d.m_w;
@@ -312,15 +352,17 @@ BenchmarkCase generate_case(const BenchmarkSpec& spec, Split split, long index) 
   }
   c.family = static_cast<ReferenceFamily>(family);
   const double T = spec.families[static_cast<std::size_t>(family)].duration;
+  const Scale sc{spec.scale};
   Drawn drawn;
   switch (c.family) {
-    case ReferenceFamily::kStraight: drawn = draw_straight(model, rng, T); break;
-    case ReferenceFamily::kYoyo: drawn = draw_yoyo(model, rng, T); break;
-    case ReferenceFamily::kSawtooth: drawn = draw_sawtooth(model, rng, T); break;
-    case ReferenceFamily::kHelix: drawn = draw_helix(model, rng, T); break;
-    case ReferenceFamily::kWaypoints: drawn = draw_waypoints(model, rng, T); break;
-    case ReferenceFamily::kFigureEight: drawn = draw_figure_eight(model, rng, T); break;
-    case ReferenceFamily::kEllipse: drawn = draw_ellipse(model, rng, T); break;
+    case ReferenceFamily::kStraight: drawn = draw_straight(model, sc, rng, T); break;
+    case ReferenceFamily::kYoyo: drawn = draw_yoyo(model, sc, rng, T); break;
+    case ReferenceFamily::kSawtooth: drawn = draw_sawtooth(model, sc, rng, T); break;
+    case ReferenceFamily::kHelix: drawn = draw_helix(model, sc, rng, T); break;
+    case ReferenceFamily::kWaypoints: drawn = draw_waypoints(model, sc, rng, T); break;
+    case ReferenceFamily::kFigureEight: drawn = draw_figure_eight(model, sc, rng, T); break;
+    case ReferenceFamily::kEllipse: drawn = draw_ellipse(model, sc, rng, T); break;
+    case ReferenceFamily::kDive: drawn = draw_dive(model, sc, rng, T); break;
   }
   c.reference = drawn.reference;
   c.description = drawn.description;
@@ -345,7 +387,8 @@ BenchmarkCase generate_case(const BenchmarkSpec& spec, Split split, long index) 
 
   // The plant: every parameter of its group scaled by its own factor.
   for (const VehicleParameterInfo& info : identifiable_parameters()) {
-    const double r = spread_of(d, info.name);
+    if (!describes(info, spec.vehicle.mass_model)) continue;
+    const double r = spread_of(d, info);
     const double factor = 1.0 + r * rng.uniform(-1.0, 1.0);
     if (r > 0.0) c.perturbation.scale.emplace_back(info.name, factor);
   }

@@ -159,10 +159,13 @@ void controller_tables(std::ostringstream& o, const BenchmarkSpec& spec, const s
     }
   }
   const long n = static_cast<long>(cases.size());
-  o << "\nFailures, and actuator use (median over the cases; tail share: mean share of control steps with δ at a "
-       "range limit):\n\n"
-    << "| controller | non-finite | Euler-angle limit | tail at a limit | tail travel [rad/min] | r_p1 travel [mm/min] "
-       "| m0 travel [g/min] |\n|---|---|---|---|---|---|---|\n";
+  // The turning actuator: the tail, or the rolling mass of a vehicle without one.
+  const bool tail = spec.sim.limits.delta.used;
+  const std::string turn = tail ? "tail" : "roll";
+  o << "\nFailures, and actuator use (median over the cases; " << turn << " share: mean share of control steps with "
+    << (tail ? "δ" : "γ") << " at a range limit):\n\n"
+    << "| controller | non-finite | Euler-angle limit | " << turn << " at a limit | " << turn
+    << " travel [rad/min] | r_p1 travel [mm/min] | m0 travel [g/min] |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < nc; ++c)
     o << "| " << spec.controllers[c].name << " | " << nonfinite[c] << " (" << share(nonfinite[c], n) << ") | "
       << euler[c] << " (" << share(euler[c], n) << ") | " << percent(mean_of(tail_lim[c])) << " | "
@@ -251,7 +254,8 @@ std::string benchmark_cases_csv(const BenchmarkSpec& spec, Split split, const st
   std::ostringstream o;
   o << "split,case,id,family,feasible,flagged_share,issue,offset,depth_offset,heading_error,current_speed,controller,"
        "completed,euler_limit_samples,e_rho,e_z,final_e_rho,max_e_rho,ratio_best_other,ratio_baselines,"
-       "tail_at_limit,tail_travel_per_min,rp1_travel_per_min,m0_travel_per_min,description\n";
+    << (spec.sim.limits.delta.used ? "tail" : "roll") << "_at_limit,"
+    << (spec.sim.limits.delta.used ? "tail" : "roll") << "_travel_per_min,rp1_travel_per_min,m0_travel_per_min,description\n";
   for (const CaseResult& r : results) {
     const std::vector<double> q = ratios_to_best_other(r);
     const std::vector<double> qb =

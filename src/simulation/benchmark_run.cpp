@@ -47,7 +47,7 @@ ControllerOutcome fly_case(const BenchmarkSpec& spec, const BenchmarkCase& c, co
   if (!log_dir.empty()) {
     const std::filesystem::path dir = std::filesystem::path(log_dir) / controller.name;
     std::filesystem::create_directories(dir);
-    log = std::make_unique<CsvLog>((dir / "log.csv").string(), tracking_log_columns());
+    log = std::make_unique<CsvLog>((dir / "log.csv").string(), tracking_log_columns(c.run.sim.limits));
   }
   const TrackingResult t = run_tracking(plant, *law, *c.reference, c.run, log.get());
   if (log) log->close();
@@ -58,8 +58,9 @@ ControllerOutcome fly_case(const BenchmarkSpec& spec, const BenchmarkCase& c, co
   o.max_e_rho = t.metrics.max_e_rho;
   o.completed = t.run.reason == StopReason::kCompleted;
   o.euler_limit_samples = t.run.euler_limit_samples;
-  o.tail_at_limit = t.actuators.delta.at_limit;
-  o.tail_travel = t.actuators.delta.travel_per_minute;
+  const ChannelUse& turn = c.run.sim.limits.delta.used ? t.actuators.delta : t.actuators.gamma;
+  o.tail_at_limit = turn.at_limit;
+  o.tail_travel = turn.travel_per_minute;
   o.rp1_travel = t.actuators.rp1.travel_per_minute;
   o.m0_travel = t.actuators.m0.travel_per_minute;
   return o;

@@ -15,8 +15,17 @@ namespace glidetrack {
 
 namespace {
 
-const char* const kFamilyNames[kReferenceFamilies] = {"straight",  "yoyo",         "sawtooth", "helix",
-                                                      "waypoints", "figure_eight", "ellipse"};
+const char* const kFamilyNames[kReferenceFamilies] = {"straight",     "yoyo",    "sawtooth", "helix", "waypoints",
+                                                      "figure_eight", "ellipse", "dive"};
+
+// A pair [min, max] of glide-angle magnitudes in degrees at `key`, read into radians.
+void read_angle_range(const ConfigNode& ref, const std::string& key, double& lo, double& hi) {
+  const std::vector<double> v = ref.get_vector(key, 2);
+  if (!(v[0] > 0.0 && v[0] < v[1] && v[1] < 80.0))
+    ref.at(key).fail("expected glide angles [min, max] in degrees with 0 < min < max < 80");
+  lo = v[0] * kRadPerDeg;
+  hi = v[1] * kRadPerDeg;
+}
 
 }  // namespace
 
@@ -48,7 +57,8 @@ void set_split_seed(BenchmarkSpec& spec, Split split, std::uint64_t seed) {
 
 BenchmarkSpec read_benchmark(const ConfigNode& root) {
   root.allow_keys({"kind", "name", "description", "vehicle", "controller_presets", "controllers", "baselines",
-                   "simulation", "initial_v_body", "metrics", "splits", "families", "start", "perturbation", "current",
+                   "simulation", "initial_v_body", "metrics", "splits", "families", "references", "start", "perturbation",
+                   "current",
                    "feasibility", "report"});
   BenchmarkSpec s;
   s.file = root.file();
@@ -131,6 +141,24 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
   if (!(total_weight > 0.0)) fam.fail("expected at least one family with a weight > 0");
   fam.finish();
 
+  if (root.has("references")) {
+    const ConfigNode ref = root.at("references");
+    ref.allow_keys({"length_scale", "speed_scale", "descent", "climb", "dive_depth"});
+    ReferenceScale& sc = s.scale;
+    if (ref.has("length_scale")) sc.length = ref.get_double("length_scale", 1e-3, 1e3);
+    if (ref.has("speed_scale")) sc.speed = ref.get_double("speed_scale", 1e-3, 1e3);
+    if (ref.has("descent")) read_angle_range(ref, "descent", sc.descent_min, sc.descent_max);
+    if (ref.has("climb")) read_angle_range(ref, "climb", sc.climb_min, sc.climb_max);
+    if (ref.has("dive_depth")) {
+      const std::vector<double> v = ref.get_vector("dive_depth", 2);
+      if (!(v[0] > 0.0 && v[0] <= v[1]))
+        ref.at("dive_depth").fail("expected [min, max] depths in metres with 0 < min <= max");
+      sc.dive_min = v[0];
+      sc.dive_max = v[1];
+    }
+    ref.finish();
+  }
+
   CaseDraws& d = s.draws;
   const ConfigNode start = root.at("start");
   start.allow_keys({"offset", "depth_offset", "heading_error"});
@@ -144,6 +172,8 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
   d.masses = pert.get_double("masses", 0.0, 0.9);
   d.inertias = pert.get_double("inertias", 0.0, 0.9);
   d.m_w = pert.get_double("m_w", 0.0, 0.9);
+  if (d.m_w > 0.0 && s.vehicle.mass_model == MassModel::kRigidBody)
+    pert.at("m_w").fail("expected 0: a rigid-body vehicle has no m_w (its masses are where they are)");
   d.r_w3 = pert.get_double("r_w3", 0.0, 0.9);
   pert.finish();
   const ConfigNode cur = root.at("current");

@@ -141,7 +141,7 @@ std::vector<StudyRun> run_study(const SimulationStudy& study, const std::string&
     const std::size_t ci = i % study.controllers.size();
     std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
     std::unique_ptr<CsvLog> log;
-    if (!r.log_path.empty()) log = std::make_unique<CsvLog>(r.log_path, tracking_log_columns());
+    if (!r.log_path.empty()) log = std::make_unique<CsvLog>(r.log_path, tracking_log_columns(study.run.sim.limits));
     r.result = run_tracking(plant, *controller, *study.trajectories[ti].second, study.run, log.get());
     if (log) log->close();  // a write error fails the study instead of passing unnoticed
     if (on_run_done) on_run_done();

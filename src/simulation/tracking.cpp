@@ -40,8 +40,9 @@ namespace {
 
 // The columns of a tracking log, made only for a run that logs: a run without a log allocates nothing.
 struct TrackingLog {
+  explicit TrackingLog(const ActuatorLimits& limits) : base(BaseColumns::add(layout, limits)) {}
   LogLayout layout;
-  BaseColumns base = BaseColumns::add(layout);
+  BaseColumns base;
   TrackingColumns tracking = TrackingColumns::add(layout);
   LogRow row{layout};
 };
@@ -52,7 +53,7 @@ template <typename WriteRow>
 TrackingResult track(const GliderModel& plant_model, Controller& controller, const Reference& reference,
                      const TrackingRunSettings& settings, bool logging, WriteRow&& write_row) {
   std::optional<TrackingLog> log;
-  if (logging) log.emplace();
+  if (logging) log.emplace(settings.sim.limits);
   TrackingMetricsAccumulator metrics;
   ActuatorUseAccumulator use(settings.sim.limits);
   ControlCycle cycle(controller, reference, settings.sim.limits, settings.sim.control_period);
@@ -99,7 +100,7 @@ TrackingResult run_tracking(const GliderModel& plant, Controller& controller, co
 
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
                             const TrackingRunSettings& settings, std::vector<double>& rows) {
-  const std::size_t columns = tracking_log_columns().size();
+  const std::size_t columns = tracking_log_columns(settings.sim.limits).size();
   rows.clear();
   rows.reserve(static_cast<std::size_t>(control_periods(settings.sim) + 1) * columns);
   return track(plant, controller, reference, settings, true,

@@ -145,7 +145,15 @@ TEST(VehicleParameters, EveryNameReachesItsField) {
   vehicle_parameter(q, vehicle_parameter_index("C_L_alpha")) = 1.0;
   EXPECT_EQ(q.hydro.C_L_alpha, 1.0);
   EXPECT_EQ(q.hydro.C_L0, p.hydro.C_L0);
-  // and the list holds all 24 fields of the issue: m1..m3, J1..J3, m_bar, m_w, r_w3, 15 coefficients
-  EXPECT_EQ(identifiable_parameters().size(), 24u);
+  // and the paper's vehicle has all 24 fields of Sec. 5.2: m1..m3, J1..J3, m_bar, m_w, r_w3, 15 coefficients
+  std::size_t lumped = 0, rigid = 0;
+  for (const VehicleParameterInfo& i : identifiable_parameters()) {
+    lumped += describes(i, MassModel::kLumped) ? 1 : 0;
+    rigid += describes(i, MassModel::kRigidBody) ? 1 : 0;
+  }
+  EXPECT_EQ(lumped, 24u);
+  // and a rigid body its 15 coefficients, 8 added masses, the hull's 3 inertias and its centre-of-mass height
+  EXPECT_EQ(rigid, 27u);
+  EXPECT_EQ(vehicle_parameter(p, vehicle_parameter_index("hull_com_z")), p.rigid.hull_com[2]);
   EXPECT_THROW(vehicle_parameter_index("C_X"), std::invalid_argument);
 }

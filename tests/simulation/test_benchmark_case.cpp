@@ -4,13 +4,16 @@
 // share no case.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <string>
 
 #include "benchmark_files.h"
+#include "glidetrack/io/config_reader.h"
 #include "glidetrack/simulation/benchmark_case.h"
+#include "glidetrack/simulation/benchmark_spec.h"
 #include "glidetrack/util/constants.h"
 
 using namespace glidetrack;
@@ -72,10 +75,15 @@ TEST(Benchmark, EveryFamilyAppearsInProportionToItsWeightInEveryHeadingAndSenseO
     const double expected_T = spec.families[static_cast<std::size_t>(c.family)].duration;
     EXPECT_EQ(c.run.sim.duration, expected_T);
   }
-  // Weights 1, 1, 0.5, 1, 1, 0.25, 0.25 of 5: every family within half of its expected count.
-  const double weights[kReferenceFamilies] = {1, 1, 0.5, 1, 1, 0.25, 0.25};
+  // Weights 1, 1, 0.5, 1, 1, 0.25, 0.25 of 5: every family within half of its expected count
+  // (the ocean gliders' dive is not in the Miniglider's file).
+  const double weights[kReferenceFamilies] = {1, 1, 0.5, 1, 1, 0.25, 0.25, 0};
   for (int f = 0; f < kReferenceFamilies; ++f) {
     const double expected = n * weights[f] / 5.0;
+    if (expected == 0.0) {
+      EXPECT_EQ(count[static_cast<ReferenceFamily>(f)], 0) << to_string(static_cast<ReferenceFamily>(f));
+      continue;
+    }
     EXPECT_GT(count[static_cast<ReferenceFamily>(f)], 0.5 * expected) << to_string(static_cast<ReferenceFamily>(f));
     EXPECT_LT(count[static_cast<ReferenceFamily>(f)], 1.5 * expected) << to_string(static_cast<ReferenceFamily>(f));
   }
@@ -124,4 +132,49 @@ TEST(Benchmark, TrainAndTestShareNoCase) {
   EXPECT_EQ(train.size(), static_cast<std::size_t>(spec.train.cases));
   for (long k = 0; k < spec.test.cases; ++k)
     EXPECT_EQ(train.count(fingerprint(generate_case(spec, Split::kTest, k))), 0u) << k;
+}
+
+TEST(Benchmark, SeawingsCasesAreAtItsScale) {
+  // Given Seawing's benchmark: the Miniglider's shapes 20 times larger at 8 times the speed, and
+  // dives of 50-200 m
+  const BenchmarkSpec spec =
+      read_benchmark(ConfigNode::load_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/benchmarks/seawing.yaml"));
+  EXPECT_EQ(spec.vehicle.name, "Seawing");
+  int dives = 0;
+  for (long k = 0; k < 200; ++k) {
+    const BenchmarkCase c = generate_case(spec, Split::kTrain, k);
+    // then every case starts at least 14 m deep (the 20 m top, less the start offset), moves at
+    // the glider's speed, never descends or climbs more steeply than 45 deg, and has a current of
+    // at most half its slowest speed
+    const ReferenceSample r0 = c.reference->sample(0.0);
+    EXPECT_GT(c.run.x0[kZ], 13.9) << c.id;
+    EXPECT_LE(c.current_speed, 0.2);
+    double z_min = 1e9, z_max = -1e9;
+    for (double t = 0.0; t <= c.run.sim.duration; t += 5.0) {
+      const ReferenceSample r = c.reference->sample(t);
+      z_min = std::min(z_min, r.P[2]);
+      z_max = std::max(z_max, r.P[2]);
+      const double u = r.P_dot.head<2>().norm(), V = r.P_dot.head<3>().norm();
+      if (c.family == ReferenceFamily::kStraight || c.family == ReferenceFamily::kHelix) {
+        EXPECT_LT(std::atan2(std::abs(r.P_dot[2]), u), 45.0 * kRadPerDeg + 1e-9) << c.id;
+      }
+      EXPECT_LT(V, 0.6) << c.id << " " << c.description;
+    }
+    EXPECT_GE(z_min, 20.0 - 1e-6) << c.id;
+    if (c.family == ReferenceFamily::kDive) {
+      ++dives;
+      // and a dive goes down by 50-200 m and back, less the few metres its rounded turns cut off
+      EXPECT_GE(z_max - z_min, 0.95 * 50.0) << c.description;
+      EXPECT_LE(z_max - z_min, 200.0 + 1e-6) << c.description;
+      EXPECT_GT(r0.P_dot[2], 0.0) << c.description;
+    }
+    EXPECT_NE(c.family, ReferenceFamily::kFigureEight);
+    // and the plant is perturbed in its rigid-body fields, not the lumped ones it does not have
+    for (const auto& [name, f] : c.perturbation.scale) {
+      EXPECT_NE(name, "m1");
+      EXPECT_NE(name, "m_w");
+    }
+    EXPECT_EQ(c.perturbation.scale.size(), 15u + 8u + 3u + 1u);
+  }
+  EXPECT_GT(dives, 40);
 }

@@ -191,3 +191,33 @@ TEST(PublishedEquilibria, SeawingSpiralWithTheMassRolled45Degrees) {
   EXPECT_NEAR(std::asin(x[kV2] / Eigen::Vector3d(x[kV1], x[kV2], x[kV3]).norm()), t.beta, 1e-4);
   EXPECT_NEAR(x[kW3], t.w_B[2], 1e-6);
 }
+
+TEST(PublishedEquilibria, SeawingsPublishedMassShiftLiesBetweenTheGlidesWithAndWithoutItsMunkMoment) {
+  // Given Seawing, and the same vehicle with equal added masses X_udot = Y_vdot = Z_wdot, which
+  // removes the added-mass (Munk) moment (Z_wdot - X_udot) u w that pitches a hull nose up
+  const VehicleParams p = shipped("seawing");
+  VehicleParams no_munk = p;
+  no_munk.rigid.added_mass.Y_vdot = no_munk.rigid.added_mass.Z_wdot = no_munk.rigid.added_mass.X_udot;
+  const GliderModel with(p), without(no_munk);
+  const double xi = -36.908 * kRadPerDeg, V = 0.49, published_shift = 0.02;
+  // when the published glide is solved for on each
+  const SteadyGlide a = *inverse_steady_glide(with, xi, V).glide;
+  const SteadyGlide b = *inverse_steady_glide(without, xi, V).glide;
+  // then the net buoyancy is the same (the moment does not enter the force balance) and the
+  // published mass shift lies between the two: the source balances less of the Munk moment
+  // than the full added-mass matrix gives (docs/vehicles.md)
+  EXPECT_NEAR(a.m0, b.m0, 1e-9);
+  EXPECT_GT(a.rp1, published_shift);
+  EXPECT_LT(b.rp1, published_shift);
+  // and so do the glides the published inputs (0.3 kg, 2 cm) give on each
+  const SteadyGlide fa = *solve_steady_glide(with, 0.3, published_shift).glide;
+  const SteadyGlide fb = *solve_steady_glide(without, 0.3, published_shift).glide;
+  const double published_theta = -35.641 * kRadPerDeg;
+  EXPECT_GT(fa.theta, published_theta);
+  EXPECT_LT(fb.theta, published_theta);
+  std::printf("Seawing at xi -36.908 deg, 0.49 m/s: shift %.5f m with the Munk moment, %.5f m without (0.02);\n"
+              "  inputs 0.3 kg, 0.02 m: V %.4f theta %.2f alpha %.3f deg with it, V %.4f theta %.2f alpha %.3f deg "
+              "without (0.49, -35.64, 1.267)\n",
+              a.rp1, b.rp1, fa.V, fa.theta * kDegPerRad, fa.alpha * kDegPerRad, fb.V, fb.theta * kDegPerRad,
+              fb.alpha * kDegPerRad);
+}

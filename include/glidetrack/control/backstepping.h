@@ -40,6 +40,7 @@
 
 #include "glidetrack/actuators/actuators.h"
 #include "glidetrack/control/controller.h"
+#include "glidetrack/control/lateral_response.h"
 #include "glidetrack/control/error_dynamics.h"
 #include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
@@ -120,15 +121,15 @@ struct ParamSchema<TurnRateYawGains> {
     v.field(number("heading_distance", &G::heading_distance, "m", positive(),
                    "the heading gain is at most V / heading_distance"));
     v.field(number("tail_budget", &G::tail_budget, "1", in_open_closed(0.0, 1.0),
-                   "share of the tail range the steady yaw rate asked for may use"));
+                   "share of the turning actuator's range (tail or rolling mass) the steady yaw rate asked for may use"));
     // Only a numerical floor: the steady yaw-rate gain G scales with V and the wanted yaw rate
     // is bounded by G, so the tail stays within its budget at any speed.
-    v.field(number("v_min", &G::v_min, "m/s", positive(), "below this speed the tail is centred"));
+    v.field(number("v_min", &G::v_min, "m/s", positive(), "below this speed the turning actuator is centred"));
     v.field(number("lookahead", &G::lookahead, "m", non_negative(),
                    "distance ahead of P_d along the reference at which the heading loop aims; 0: P_d (Eq. 6)"));
     // The filter keeps estimate noise off the servo; the lateral mode it drives is slower still.
     v.field(number("tail_filter", &G::tail_filter, "s", non_negative(),
-                   "time constant of the first-order filter on the tail command; 0: none"));
+                   "time constant of the first-order filter on the tail (or rolling-mass) command; 0: none"));
   }
 };
 
@@ -340,8 +341,9 @@ class BacksteppingController final : public Controller {
 
  private:
   double sideslip_delta(const Vector12& x, const ErrorDynamics& ed, const ControlContext& ctx);
-  double turn_rate_delta(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed,
-                         const ControlContext& ctx);
+  // The command of the turning actuator (tail or rolling mass) of the turn-rate channel [rad].
+  double turn_rate_command(const Vector12& x, const ReferenceSample& ref, const ErrorDynamics& ed,
+                           const ControlContext& ctx);
   double speed_ratio(const Vector12& x, const ReferenceSample& ref) const;
   void observe_current(const Vector12& x, double dt);
   void govern_depth(const Vector12& x, const ReferenceSample& ref, double dt);
@@ -357,8 +359,9 @@ class BacksteppingController final : public Controller {
   bool filters_ready_ = false;
   double r_c_ = 0.0;  // filtered virtual yaw rate [rad/s]
   double v_c_ = 0.0;  // filtered virtual sway velocity [m/s]
-  // Turn-rate channel: the last steady yaw-rate gain of the tail [rad/s per rad] and the
-  // filtered tail command [rad].
+  // Turn-rate channel: the actuator it turns with, its last steady yaw-rate gain [rad/s per rad]
+  // and its filtered command [rad].
+  TurnActuator turn_ = TurnActuator::kTail;
   double G_ = 0.0;
   bool tail_ready_ = false;
   double tail_f_ = 0.0;

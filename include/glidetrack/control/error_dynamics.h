@@ -35,9 +35,12 @@ struct ErrorDynamics {
   }
 };
 
-/// Errors, zeta and the f_ij / f_i5 of Eq. (11) at state x and reference sample ref.
+/// Errors, zeta and the f_ij / f_i5 of Eq. (11) at state x and reference sample ref. For a rigid
+/// body the model's split is taken at the inputs `at` (the achieved ones: its mass matrix and the
+/// roll of its movable mass are theirs); the lumped model of the paper does not depend on them.
 /// Allocates nothing.
 ErrorDynamics error_dynamics(const GliderModel& model, const Vector12& x, const ReferenceSample& ref,
-                             const ErrorSettings& settings, const ErrorDynamicsOptions& options = {});
+                             const ErrorSettings& settings, const ErrorDynamicsOptions& options = {},
+                             const Input& at = {});
 
 }  // namespace glidetrack

@@ -6,6 +6,12 @@
 //   rp1   = -PID(e_theta)  more pitch wanted -> mass aft (rp1 > 0 pitches nose down)
 //   delta = -PID(e_psi)    more yaw wanted   -> negative tail angle (delta > 0 turns to -psi
 //                          through the sideslip path, see docs/notation.md)
+//   gamma = s PID(e_psi)   for a vehicle with no tail that turns by rolling its movable mass,
+//                          s the sign of the steady yaw rate per rad of gamma on the vehicle's
+//                          model (RollTurnSigns), one for the dive and one for the climb, since
+//                          which way a roll turns depends on the vehicle and its glide: Seawing
+//                          rolled to port (gamma > 0) turns to starboard, diving and climbing,
+//                          through its sideslip and Munk moment.
 // The derivative acts on the measured error (backward difference between updates, yaw
 // error wrapped). The integrators use conditional integration: a step that would push a
 // saturated output further into its limit is not integrated, so they do not wind up.
@@ -17,6 +23,7 @@
 #include "glidetrack/control/controller.h"
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/io/param_schema.h"
+#include "glidetrack/model/glider_model.h"
 
 namespace glidetrack {
 
@@ -78,9 +85,20 @@ struct PidLoopState {
 double pid_update(const PidGains& g, const ChannelLimits& limits, double sign, double error, double error_delta,
                   double dt, bool has_previous, double& integral);
 
+/// The sign of the steady yaw rate per rad of gamma on a steady dive and a steady climb.
+struct RollTurnSigns {
+  double descending = 1.0, climbing = -1.0;
+};
+
+/// The RollTurnSigns of `model`: the lateral response (lateral_response.h) to the rolling mass
+/// on its steady glides at -30 and +30 deg. std::invalid_argument if it has no such glide or
+/// no steady turning response there.
+RollTurnSigns roll_turn_signs(const GliderModel& model);
+
 class PidController final : public Controller {
  public:
-  explicit PidController(PidConfig config);
+  /// `roll` is used only by a vehicle that turns by rolling its movable mass (roll_turn_signs()).
+  explicit PidController(PidConfig config, RollTurnSigns roll = {});
   Input compute(const State& x, const ReferenceSample& ref, double t, const ControlContext& ctx) override;
   void reset() override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<PidController>(*this); }
@@ -89,6 +107,7 @@ class PidController final : public Controller {
 
  private:
   PidConfig config_;
+  RollTurnSigns roll_;
   PidLoopState yaw_, pitch_, depth_;
   double last_t_ = 0.0;
 };

@@ -65,7 +65,13 @@ InitialCondition read_initial_state(const ConfigNode& node, const GliderModel& m
 
 /// Reads an `inputs` sequence of rows {t [s], m0 [kg], rp1 [m], delta [rad]}: at least one row,
 /// the first at t = 0, t strictly increasing.
-std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node);
+std::vector<ScheduleRow> read_input_schedule(const ConfigNode& node, const ActuatorLimits& actuators);
+/// The inputs of a vehicle with these actuators from a map {m0, rp1[, delta][, gamma]} that may
+/// also hold the keys `others` (left to the caller): delta where it has a tail, gamma where it
+/// has a rolling mass; ConfigError at an input of an actuator it does not have.
+Input read_inputs(const ConfigNode& node, const ActuatorLimits& actuators, const std::vector<std::string>& others = {});
+/// "m0, rp1, delta" or "m0, rp1, gamma": the inputs a vehicle with these actuators takes.
+std::string input_keys(const ActuatorLimits& actuators);
 
 /// Reads a whole scenario file's root map and rejects unknown keys. Also requires the initial
 /// actuator positions to lie within the actuator limits and every row time to be <= duration.

@@ -7,7 +7,8 @@
 //
 // The groups every simulation log is made of (docs/scenarios.md, "log.csv"):
 //   base      t, the state of Eq. (1) (x .. w3, SI units and rad), the inputs achieved (after
-//             range and rate limits: m0 [kg], rp1 [m], delta [rad]), then commanded (m0_cmd ..)
+//             range and rate limits: m0 [kg], rp1 [m], then delta [rad] for a vehicle with a
+//             tail and gamma [rad] for one with a rolling mass), then commanded (m0_cmd ..)
 //   tracking  x_d, y_d, z_d, theta_d, e_rho, e_z, e_theta, xi, e_psi, euler_limit
 // Drivers add their own (the experiment study's estimate and measurements, the robot runtime's
 // link and timing, the robot server's faults).
@@ -22,6 +23,7 @@
 #include "glidetrack/control/tracking_errors.h"
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/estimation/measurements.h"
+#include "glidetrack/model/actuator_limits.h"
 #include "glidetrack/model/state.h"
 #include "glidetrack/references/reference.h"
 
@@ -49,14 +51,17 @@ struct StateColumns {
   void fill(double* row, const Vector12& x) const;
 };
 
-/// The names of the inputs, in the order of Input: "m0", "rp1", "delta".
-inline constexpr const char* kInputNames[3] = {"m0", "rp1", "delta"};
+/// The names of the inputs, in the order of Input: "m0", "rp1", "delta", "gamma".
+inline constexpr const char* kInputNames[4] = {"m0", "rp1", "delta", "gamma"};
 
-/// Three values per input under its name with a suffix ("m0_cmd" for "_cmd", "ctrl_m0" with
-/// prefix "ctrl_").
+/// One value per input the vehicle has (m0 and rp1 always, delta and gamma where their
+/// channel is used), under its name with a suffix ("m0_cmd" for "_cmd", "ctrl_m0" with prefix
+/// "ctrl_").
 struct InputColumns {
-  std::array<std::size_t, 3> at{};
-  static InputColumns add(LogLayout& layout, const std::string& prefix, const std::string& suffix);
+  static constexpr std::size_t kAbsent = static_cast<std::size_t>(-1);
+  std::array<std::size_t, 4> at{kAbsent, kAbsent, kAbsent, kAbsent};
+  static InputColumns add(LogLayout& layout, const std::string& prefix, const std::string& suffix,
+                          const ActuatorLimits& limits = ActuatorLimits::paper());
   void fill(double* row, const Input& u) const;
 };
 
@@ -65,7 +70,7 @@ struct BaseColumns {
   std::size_t t = 0;
   StateColumns state;
   InputColumns achieved, command;
-  static BaseColumns add(LogLayout& layout);
+  static BaseColumns add(LogLayout& layout, const ActuatorLimits& limits = ActuatorLimits::paper());
   void fill(double* row, double t, const Vector12& x, const Input& achieved, const Input& command) const;
 };
 
@@ -103,10 +108,10 @@ struct CurrentColumns {
   void fill(double* row, const Eigen::Vector3d& c) const;
 };
 
-/// The base columns of every simulation log, in order.
-std::vector<std::string> base_log_columns();
+/// The base columns of every simulation log of a vehicle with these actuators, in order.
+std::vector<std::string> base_log_columns(const ActuatorLimits& limits = ActuatorLimits::paper());
 /// The base columns, then the tracking columns: the log of a closed-loop tracking run.
-std::vector<std::string> tracking_log_columns();
+std::vector<std::string> tracking_log_columns(const ActuatorLimits& limits = ActuatorLimits::paper());
 
 /// One row of a layout, every value NaN until set. Allocates only when made.
 class LogRow {

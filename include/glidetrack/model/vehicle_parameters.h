@@ -13,14 +13,27 @@
 
 namespace glidetrack {
 
+/// Which vehicles a field describes.
+enum class ParameterScope {
+  kHydrodynamic,  ///< every vehicle: the coefficients of Eq. (4)
+  kLumped,        ///< MassModel::kLumped: m1..m3, J1..J3, m_bar, m_w, r_w3
+  kRigidBody,     ///< MassModel::kRigidBody: the added masses, the hull's inertia and centre of mass
+};
+
 /// One named field.
 struct VehicleParameterInfo {
   const char* name;    ///< e.g. "K_q2"
   const char* unit;    ///< e.g. "m s/rad"
   bool must_be_positive;  ///< validate(VehicleParams) requires > 0 (masses, inertias); m_w must be >= 0
+  ParameterScope scope = ParameterScope::kHydrodynamic;
 };
 
-/// Every identifiable field, in vehicle-file order.
+/// Whether the field describes a vehicle of this mass model.
+bool describes(const VehicleParameterInfo& info, MassModel model);
+
+/// Every identifiable field: the paper's lumped fields and the coefficients in vehicle-file
+/// order, then the rigid-body fields (rigid.added_mass.*, hull_J1..3 of rigid.hull_inertia,
+/// hull_com_z of rigid.hull_com).
 const std::vector<VehicleParameterInfo>& identifiable_parameters();
 
 /// Index of `name` in identifiable_parameters(); throws std::invalid_argument listing the

@@ -15,8 +15,9 @@ struct ChannelUse {
   double reversals_per_minute = 0.0;  ///< changes of direction per minute of run
 };
 
+/// One ChannelUse per input; all zero for an input the vehicle does not have.
 struct ActuatorUse {
-  ChannelUse m0, rp1, delta;
+  ChannelUse m0, rp1, delta, gamma;
 };
 
 /// Accumulates ActuatorUse sample by sample. Allocates nothing.
@@ -36,7 +37,7 @@ class ActuatorUseAccumulator {
   ChannelUse channel_result(const Channel& c) const;
 
   ActuatorLimits limits_;
-  Channel m0_, rp1_, delta_;
+  Channel m0_, rp1_, delta_, gamma_;
   Input previous_;
   double t0_ = 0.0, t_last_ = 0.0;
   long samples_ = 0;

@@ -28,8 +28,10 @@ struct ControllerOutcome {
   double e_rho = 0.0, e_z = 0.0, final_e_rho = 0.0, max_e_rho = 0.0;  ///< RMS and end values [m]
   bool completed = false;        ///< false: the state or command turned non-finite
   long euler_limit_samples = 0;  ///< control steps at the Euler-angle limit
-  double tail_at_limit = 0.0;    ///< share of steps with delta at a range limit
-  double tail_travel = 0.0;      ///< sum |d delta| per minute [rad/min]
+  /// The turning actuator's (the tail, or the rolling mass of a vehicle without one) share of
+  /// steps at a range limit, and its sum |d delta| (|d gamma|) per minute [rad/min].
+  double tail_at_limit = 0.0;
+  double tail_travel = 0.0;
   double rp1_travel = 0.0;       ///< sum |d rp1| per minute [m/min]
   double m0_travel = 0.0;        ///< sum |d m0| per minute [kg/min]
 };

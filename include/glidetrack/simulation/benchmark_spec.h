@@ -16,14 +16,15 @@
 #include "glidetrack/model/vehicle_params.h"
 #include "glidetrack/references/feasibility.h"
 #include "glidetrack/loop/simulation_settings.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
 /// The reference families a case draws from (docs/benchmark.md, "The case generator").
-enum class ReferenceFamily { kStraight, kYoyo, kSawtooth, kHelix, kWaypoints, kFigureEight, kEllipse };
-inline constexpr int kReferenceFamilies = 7;
-/// "straight", "yoyo", "sawtooth", "helix", "waypoints", "figure_eight", "ellipse": the keys of
-/// the benchmark file's `families` map.
+enum class ReferenceFamily { kStraight, kYoyo, kSawtooth, kHelix, kWaypoints, kFigureEight, kEllipse, kDive };
+inline constexpr int kReferenceFamilies = 8;
+/// "straight", "yoyo", "sawtooth", "helix", "waypoints", "figure_eight", "ellipse", "dive": the
+/// keys of the benchmark file's `families` map.
 const char* to_string(ReferenceFamily family);
 
 /// Most cases in one split.
@@ -32,6 +33,18 @@ inline constexpr long kMaxBenchmarkCases = 10000000;
 struct FamilySettings {
   double weight = 1.0;      ///< relative share of the cases, >= 0
   double duration = 600.0;  ///< run length [s], a whole number of control periods
+};
+
+/// The size of the drawn references (the benchmark file's `references`; docs/benchmark.md). The
+/// defaults are the Miniglider's; an ocean glider scales the same shapes up.
+struct ReferenceScale {
+  double length = 1.0;  ///< factor on every distance and depth of the shapes, > 0
+  double speed = 1.0;   ///< factor on every speed, > 0; periods scale by length / speed
+  /// Glide angles of the flyable shapes [rad], magnitudes: descending and climbing.
+  double descent_min = 36.0 * kRadPerDeg, descent_max = 55.0 * kRadPerDeg;
+  double climb_min = 41.0 * kRadPerDeg, climb_max = 55.0 * kRadPerDeg;
+  /// Depth change of each leg of a dive [m] (family dive), drawn uniformly.
+  double dive_min = 50.0, dive_max = 200.0;
 };
 
 struct SplitSettings {
@@ -46,10 +59,10 @@ struct CaseDraws {
   double depth_offset = 0.3;    ///< start depth minus z_d(0), uniform in [-, +] [m]
   double heading_error = 1.0;   ///< start heading minus the reference's, uniform in [-, +] [rad]
   double hydrodynamics = 0.2;   ///< r for every coefficient of Eq. (4) (C_*, K_q*)
-  double masses = 0.05;         ///< r for m1, m2, m3 and m_bar
-  double inertias = 0.05;       ///< r for J1, J2, J3
-  double m_w = 0.1;             ///< r for m_w
-  double r_w3 = 0.1;            ///< r for r_w3
+  double masses = 0.05;         ///< r for m1, m2, m3 and m_bar; a rigid body's added masses
+  double inertias = 0.05;       ///< r for J1, J2, J3; a rigid body's hull_J1..3
+  double m_w = 0.1;             ///< r for m_w (lumped vehicles only)
+  double r_w3 = 0.1;            ///< r for r_w3; a rigid body's hull_com_z, its bottom-heaviness
   double current_probability = 0.5;  ///< share of cases with a current, in [0, 1]
   double current_speed = 0.01;       ///< horizontal current speed, uniform in [0, this] [m/s]
 };
@@ -67,6 +80,7 @@ struct BenchmarkSpec {
   std::vector<std::string> baselines;
   SplitSettings train, test;
   std::array<FamilySettings, kReferenceFamilies> families;
+  ReferenceScale scale;
   CaseDraws draws;
   FeasibilitySettings feasibility;   ///< dt and tolerances; t_end is each case's duration
   double max_flagged_share = 0.1;    ///< a case is feasible if at most this share of it is flagged
