@@ -34,8 +34,8 @@ controllers:
     yaw: turn_rate
     c: 0.3490658503988659            # pi/9, as the proposed law
     gains: {k_z: 0.02, k_psi: 1, k_xi: 0.25, k1: 0.3, k2: 0.1, k3: 1}
-    turn_rate: {k_psi: 0.02, heading_distance: 10, tail_budget: 0.7, v_min: 0.02, lookahead: 30, tail_filter: 5}
-    glide_path: {k_t: 0.2, k_i: 0.0001, max_ratio: 0.7, fold_margin: 0.5, depth_allowance: 2, depth_return: 60, min_depth: 3}
-    integral: {depth: 0, depth_max: 40, cross_track: 0.0001, cross_max: 20, v_min: 0.05}
+    turn_rate: {k_psi: 0.07439, heading_distance: 13.21, tail_budget: 0.6551, v_min: 0.02, lookahead: 23.89, tail_filter: 5}
+    glide_path: {k_t: 0.3092, k_i: 6.043e-05, max_ratio: 0.3849, fold_margin: 1.251, depth_allowance: 2, depth_return: 60, min_depth: 3}
+    integral: {depth: 0, depth_max: 40, cross_track: 0.002451, cross_max: 20, v_min: 0.05}
     current_observer: {time_constant: 60}
     regularisation: {eps0: 1, l: 3}

@@ -4,6 +4,7 @@
 #include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +46,17 @@ BacksteppingController::BacksteppingController(const GliderModel& model, Backste
   validate(config_);
   gamma_min_ = shallowest_glide_angle(model_.params().hydro, kGlideAlphaMax);
   turn_ = turn_actuator(config_.limits);
+  if (turn_ == TurnActuator::kRollingMass) {
+    // The steady yaw rate per rad of roll and per m/s of the model's steady glides at -30 and
+    // +30 deg (0.3 m/s; the gain scales with the speed).
+    for (int i = 0; i < 2; ++i) {
+      const SteadyGlideResult g = inverse_steady_glide(model_, (i == 0 ? -30.0 : 30.0) * kRadPerDeg, 0.3);
+      if (!g) throw std::invalid_argument("backstepping: no steady glide at 30 deg to scale the rolling mass by: " + g.reason);
+      roll_gain_[i] = lateral_response(model_, g.glide->state(), g.glide->input(), turn_).psi_rate_gain / 0.3;
+      if (!(std::abs(roll_gain_[i]) > 0.0))
+        throw std::invalid_argument("backstepping: the rolling mass does not turn the model's steady glide");
+    }
+  }
 }
 
 void BacksteppingController::reset() {
@@ -143,8 +155,31 @@ double BacksteppingController::turn_rate_command(const Vector12& x, const Refere
   }
   // Steady yaw rate per rad of tail at this state. Where the linearised lateral mode has no
   // steady state (briefly, e.g. through a pitch reversal), the last one stands in.
-  const LateralResponse lat = lateral_response(model_, x, ctx.achieved, turn_);
-  if (std::abs(lat.psi_rate_gain) > 1e-9) G_ = lat.psi_rate_gain;
+  // A rolling mass: the response of the same glide wings level, with the mass centred. The law
+  // below asks for gamma = psi_dot_d / G, a secant through gamma = 0; at a large roll the
+  // incremental gain of the rolled state may change its sign while the roll still turns the
+  // glider the same way (Seawing diving at 53 deg), and a law on that gain would roll harder
+  // into the wrong turn. A tail keeps the response of the present state (the paper's vehicle).
+  Vector12 x_lat = x;
+  Input u_lat = ctx.achieved;
+  if (turn_ == TurnActuator::kRollingMass) {
+    x_lat[kPhi] = x_lat[kV2] = x_lat[kW1] = x_lat[kW3] = 0.0;
+    u_lat.gamma = 0.0;
+  }
+  const LateralResponse lat = lateral_response(model_, x_lat, u_lat, turn_);
+  if (turn_ == TurnActuator::kRollingMass) {
+    // Near a reversal of the roll's turn (a slow, steep climb) the response is too weak to
+    // invert, or of the wrong sense for the glide: the law then takes a quarter of the gain of
+    // the model's steady glide in that sense at this speed, so that it never rolls harder into
+    // a turn the glide cannot make.
+    const double sink = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1))[2];
+    const double G_glide = (sink >= 0.0 ? roll_gain_[0] : roll_gain_[1]) * x.segment<3>(kV1).norm();
+    const double floor = 0.25 * std::abs(G_glide);
+    G_ = lat.psi_rate_gain * G_glide > 0.0 && std::abs(lat.psi_rate_gain) >= floor ? lat.psi_rate_gain
+                                                                                    : std::copysign(floor, G_glide);
+  } else if (std::abs(lat.psi_rate_gain) > 1e-9) {
+    G_ = lat.psi_rate_gain;
+  }
   if (!(std::abs(G_) > 1e-9)) return 0.0;
   const double k_psi = std::min(g.k_psi, x.segment<3>(kV1).norm() / g.heading_distance);
 

@@ -182,6 +182,18 @@ void read_fields(const ConfigNode& s, const Field (&fields)[N], VehicleParams& p
 void read_hydrodynamics(const ConfigNode& s, VehicleParams& p, std::map<std::string, ConfigNode>& where) {
   if (!s.is_map()) s.fail("expected a map of coefficients, got " + s.describe());
   const std::string form = s.has("form") ? s.get_choice("form", {"coefficients", "dimensional"}) : "coefficients";
+  // A key of the other form is a mix-up of the two, not a misspelling.
+  std::vector<std::string> others;
+  if (form == "coefficients")
+    for (const DimensionalField& f : kDimensional) others.emplace_back(f.key);
+  else
+    for (const Field& f : kCoefficients) others.emplace_back(f.key);
+  for (const std::string& k : others) {
+    if (s.has(k))
+      s.at(k).fail("expected the " + std::string(form == "coefficients" ? "paper's coefficients C (form: coefficients)"
+                                                                          : "dimensional coefficients K (form: dimensional)") +
+                   ", got " + k + " of the other form; one vehicle file uses one form");
+  }
   if (form == "coefficients") {
     read_fields(s, kCoefficients, p, where, {"form"});
     s.finish();

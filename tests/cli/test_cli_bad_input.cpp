@@ -151,3 +151,66 @@ TEST(CliBadInput, MissingFilesAndBadArgumentsExitWith2) {
   r = run_cli({"glide", "--m0", "abc", "--rp1", "0.02"}, dir);
   EXPECT_EQ(r.exit_code, 2);
 }
+
+namespace {
+
+const std::string kSeawing = kSource + "/config/vehicles/seawing.yaml";
+
+const BadEdit kRigidVehicleEdits[] = {
+    {"coefficient of the other form", "  K_D0: {value: 7.19, unit: kg/m}",
+     "  K_D0: {value: 7.19, unit: kg/m}\n  C_D0: {value: 0.3, unit: \"1\"}", "hydrodynamics.C_D0", "C_D0:"},
+    {"dimensional unit of another coefficient", "K_D: {value: 386.29, unit: kg/(m rad^2)}",
+     "K_D: {value: 386.29, unit: kg/m}", "hydrodynamics.K_D.unit", "K_D:"},
+    {"non-physical hull mass", "hull_mass: {value: 54.28, unit: kg}", "hull_mass: {value: -54.28, unit: kg}",
+     "body.hull_mass.value", "hull_mass:"},
+    {"a buoyancy the ballast cannot give", "    min: {value: -0.5, unit: kg}", "    min: {value: -70, unit: kg}",
+     "actuators.buoyancy.min", "min: {value: -70"},
+    {"movable mass without its mass", "    mass: {value: 11, unit: kg}\n", "", "actuators.shifting_mass.mass",
+     "shifting_mass:"},
+};
+
+}  // namespace
+
+TEST(CliBadInput, EveryBadRigidBodyVehicleFileIsRejectedAtItsKey) {
+  const std::string base = read_text(kSeawing);
+  for (const BadEdit& e : kRigidVehicleEdits) {
+    SCOPED_TRACE(e.name);
+    // Given Seawing's file with one bad edit
+    TempDir dir;
+    const std::string text = apply(base, e);
+    const std::string vehicle = dir.file("bad_vehicle.yaml");
+    write_text(vehicle, text);
+    // When its steady glide is asked for, then the CLI exits 2 naming the file, line and key
+    expect_rejected(run_cli({"glide", "--m0", "0.3", "--rp1", "0.02", "--vehicle", vehicle}, dir), vehicle,
+                    line_of(text, e.marker), e.key_path);
+  }
+}
+
+TEST(CliBadInput, AVehicleWithoutTheActuatorItsControllersSteerWithIsRefused) {
+  // Given Seawing's benchmark flown by a Seawing without its rolling mass, so that nothing steers
+  TempDir dir;
+  std::string vehicle = read_text(kSeawing);
+  vehicle.erase(vehicle.find("  rolling_mass:"));
+  write_text(dir.file("seawing_no_roll.yaml"), vehicle);
+  std::string bench = read_text(kSource + "/config/benchmarks/seawing.yaml");
+  bench.replace(bench.find("vehicle: ../vehicles/seawing.yaml"), 33, "vehicle: seawing_no_roll.yaml");
+  bench.replace(bench.find("../controllers/seawing.yaml"), 27, kSource + "/config/controllers/seawing.yaml");
+  write_text(dir.file("bench.yaml"), bench);
+  // When it is run, then it is refused before any case runs, at the first preset, with its line
+  const CliResult r = run_cli({"benchmark", dir.file("bench.yaml"), "--out", dir.file("out"), "--quiet"}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(kSource + "/config/controllers/seawing.yaml:8: controllers.proposed: expected a vehicle with a "
+                       "tail or a rolling mass"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/summary.md")));
+  // and Seawing itself with the Miniglider's presets, whose sideslip channel steers with a tail,
+  // is refused at that preset's yaw key
+  bench = read_text(kSource + "/config/benchmarks/seawing.yaml");
+  bench.replace(bench.find("vehicle: ../vehicles/seawing.yaml"), 33, "vehicle: " + kSeawing);
+  bench.replace(bench.find("../controllers/seawing.yaml"), 27, kSource + "/config/controllers/experiment.yaml");
+  write_text(dir.file("bench2.yaml"), bench);
+  const CliResult r2 = run_cli({"benchmark", dir.file("bench2.yaml"), "--out", dir.file("out2"), "--quiet"}, dir);
+  EXPECT_EQ(r2.exit_code, 2) << r2.err;
+  EXPECT_NE(r2.err.find("controllers.proposed_sideslip.yaw: expected yaw: turn_rate"), std::string::npos) << r2.err;
+}

@@ -180,3 +180,26 @@ TEST(RollingMass, LogColumnsFollowTheVehiclesActuators) {
   EXPECT_FALSE(has(glider, "delta"));
   EXPECT_EQ(fish.size(), glider.size());
 }
+
+TEST(RollingMass, ASteeplyRolledDiveReversesTheIncrementalGainButNotTheTurn) {
+  // Given Seawing's steady dive at -53 deg and 0.26 m/s, and its steady turn with the mass rolled
+  // 54 deg to starboard (gamma < 0), as the proposed law flew train-000096 of its benchmark
+  const GliderModel model(seawing());
+  const SteadyGlide g = *inverse_steady_glide(model, -53.0 * kRadPerDeg, 0.26).glide;
+  Input u = g.input();
+  u.gamma = -0.94;
+  const SteadyTurnResult t = solve_steady_turn(model, u);
+  ASSERT_TRUE(t) << t.reason;
+  // when the lateral response is taken at the rolled turn and at the glide wings level
+  const Vector12 x = t.turn->state();
+  const double rolled = lateral_response(model, x, u, TurnActuator::kRollingMass).psi_rate_gain;
+  const double level = lateral_response(model, g.state(), g.input(), TurnActuator::kRollingMass).psi_rate_gain;
+  std::printf("dive at -53 deg: turn rate %.5f rad/s with gamma -0.94; gain %.5f rad/s per rad rolled, %.5f level\n",
+              t.turn->turn_rate, rolled, level);
+  // then the roll turns the glide the way the wings-level gain says (gamma < 0: to port), while
+  // the incremental gain of the rolled state has the other sign: a law dividing by it would
+  // roll further into the turn it wants to leave
+  EXPECT_GT(level, 0.0);
+  EXPECT_LT(t.turn->turn_rate, 0.0);
+  EXPECT_LT(rolled, 0.0);
+}
