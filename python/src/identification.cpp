@@ -36,7 +36,7 @@ py::dict identify_file(const std::string& path, const std::string& out, std::opt
   if (particles) problem.pso.particles = *particles;
   if (max_iterations) problem.pso.max_iterations = *max_iterations;
   validate(problem.pso);
-  const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
+  const LogRequirements req = log_requirements(config);
   for (const LogSource& src : config.logs) {
     if (src.scenario) {
       // A synthetic log is simulated in memory, and written under out/logs as the CLI does.

@@ -76,7 +76,7 @@ int run_identify(IdentifyOptions opt) {
   RunInfo& info = record.info();
   info.integrator = integrator_name(IntegratorKind::kRk4);  // every log is replayed with RK4 (trajectory_cost.h)
   info.extra["start_vehicle"] = config.vehicle_file;
-  const LogRequirements req{config.weights.position > 0.0, config.weights.angular_velocity > 0.0};
+  const LogRequirements req = log_requirements(config);
   try {
     for (const LogSource& src : config.logs) {
       std::string path = src.file;

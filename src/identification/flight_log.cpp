@@ -48,7 +48,9 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
   if (req.angular_velocity)
     for (int i : {kW1, kW2, kW3})
       col(kStateNames[i], "the cost weights angular velocity; give it weight 0 to do without");
-  const int cu[3] = {col("m0", always), col("rp1", always), col("delta", always)};
+  const int cu[4] = {col("m0", always), col("rp1", always),
+                     req.delta ? col("delta", "the vehicle's tail angle, needed to replay the log") : -1,
+                     req.gamma ? col("gamma", "the roll of the vehicle's movable mass, needed to replay the log") : -1};
 
   FlightLog log;
   log.source = source;
@@ -79,7 +81,8 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
     for (int i = 0; i < 12; ++i)
       if (use[i]) x[i] = finite(r, cx[i]);
     log.x[r] = x;
-    log.u[r] = {finite(r, cu[0]), finite(r, cu[1]), finite(r, cu[2])};
+    log.u[r] = {finite(r, cu[0]), finite(r, cu[1]), cu[2] >= 0 ? finite(r, cu[2]) : 0.0,
+                cu[3] >= 0 ? finite(r, cu[3]) : 0.0};
     if (r > 0 && !(log.t[r] > log.t[r - 1]))
       throw DataError(csv_location(source, table.line_of(r), "t") + ": time " + significant(log.t[r], 9, kInMessage) +
                       " s does not increase past the previous row's " + significant(log.t[r - 1], 9, kInMessage) +
@@ -98,7 +101,9 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
 
 FlightLog read_flight_log(const std::string& path, const LogRequirements& req) {
   // Only the columns a log may use are read; any other column (a note, a trial name) is ignored.
-  std::vector<std::string> columns = {"t", "m0", "rp1", "delta"};
+  std::vector<std::string> columns = {"t", "m0", "rp1"};
+  if (req.delta) columns.emplace_back("delta");
+  if (req.gamma) columns.emplace_back("gamma");
   for (const char* name : kStateNames) columns.emplace_back(name);
   CsvTable table;
   try {

@@ -214,4 +214,13 @@ IdentificationConfig load_identification_config(const std::string& path) {
   return c;
 }
 
+LogRequirements log_requirements(const IdentificationConfig& config) {
+  LogRequirements req;
+  req.position = config.weights.position > 0.0;
+  req.angular_velocity = config.weights.angular_velocity > 0.0;
+  req.delta = config.start.actuators.delta.used;
+  req.gamma = config.start.actuators.gamma.used;
+  return req;
+}
+
 }  // namespace glidetrack

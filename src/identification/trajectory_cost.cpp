@@ -21,12 +21,14 @@ void validate(const CostWeights& w) {
 
 namespace {
 
-// Actuators that reach any command within one step: the replay applies the logged values.
-ActuatorLimits unlimited_actuators() {
+// Actuators that reach any command within one step: the replay applies the logged values. Only
+// the channels the vehicle has move; the others stay at 0, as in the run that made the log.
+ActuatorLimits unlimited_actuators(const ActuatorLimits& vehicle) {
   ActuatorLimits l;
   l.m0 = {-1e6, 1e6, 1e12};
   l.rp1 = {-1e6, 1e6, 1e12};
-  l.delta = {-1e6, 1e6, 1e12};
+  l.delta = {-1e6, 1e6, 1e12, 0.0, vehicle.delta.used};
+  l.gamma = {-1e6, 1e6, 1e12, 0.0, vehicle.gamma.used};
   return l;
 }
 
@@ -38,7 +40,7 @@ std::vector<ScheduleRow> input_rows(const FlightLog& log, InputHold hold) {
     const Input& a = log.u[k];
     if (hold == InputHold::kMidpoint && k + 1 < log.size()) {
       const Input& b = log.u[k + 1];
-      rows[k].u = {0.5 * (a.m0 + b.m0), 0.5 * (a.rp1 + b.rp1), 0.5 * (a.delta + b.delta)};
+      rows[k].u = {0.5 * (a.m0 + b.m0), 0.5 * (a.rp1 + b.rp1), 0.5 * (a.delta + b.delta), 0.5 * (a.gamma + b.gamma)};
     } else {
       rows[k].u = a;
     }
@@ -120,6 +122,10 @@ TrajectoryCost::TrajectoryCost(std::vector<FlightLog> logs, const CostWeights& w
       throw DataError(csv_location(log.source, log.first_line, "delta") + ": the log starts with delta = " +
                       std::to_string(log.u.front().delta) +
                       " rad; a steady-glide initial state needs a straight glide (|delta| <= 0.01 rad)");
+    if (initial_source_ == InitialStateSource::kSteadyGlide && std::abs(log.u.front().gamma) > kStraightGlideGamma)
+      throw DataError(csv_location(log.source, log.first_line, "gamma") + ": the log starts with gamma = " +
+                      std::to_string(log.u.front().gamma) +
+                      " rad; a steady-glide initial state needs a straight glide (|gamma| <= 0.01 rad)");
     SimulationSettings s;
     const double h = log.sample_period;
     const int substeps = static_cast<int>(std::ceil(h / settings.max_step - 1e-9));
@@ -127,7 +133,7 @@ TrajectoryCost::TrajectoryCost(std::vector<FlightLog> logs, const CostWeights& w
     s.dt = h / static_cast<double>(std::max(1, substeps));
     s.duration = static_cast<double>(log.size() - 1) * h;
     s.integrator = IntegratorKind::kRk4;
-    s.limits = unlimited_actuators();
+    s.limits = unlimited_actuators(ActuatorLimits::paper());  // each replay sets the vehicle's channels
     validate(s);
     const Vector12 x0 = estimate_initial_state(log, settings.initial);
     InputSchedule schedule(input_rows(log, settings.hold));
@@ -147,10 +153,12 @@ std::size_t TrajectoryCost::replay(const VehicleParams& p, std::size_t i, OnSamp
     if (!glide) return 0;  // this vehicle cannot glide steadily with the logged inputs
     x0 = glide.glide->state(L.x0.head<3>(), L.x0[kPsi]);
   }
+  SimulationSettings settings = L.settings;
+  settings.limits = unlimited_actuators(p.actuators);
   InputSchedule::Cursor cursor = L.schedule.cursor();
   std::size_t k = 0;
   run_simulation(
-      model, L.settings, x0, L.schedule.rows().front().u,
+      model, settings, x0, L.schedule.rows().front().u,
       [&](double t, const Vector12&, const Input&) { return cursor.at(t); },
       [&](double, const Vector12& x, const Input&, const Input&) {
         if (k < L.log.size()) on_sample(k, x);

@@ -54,6 +54,36 @@ TEST(FlightLog, ASimulateLogReadsBackWithAllGroups) {
   EXPECT_DOUBLE_EQ(log.u.back().m0, -0.02);  // the buoyancy reversal has finished by 60 s
 }
 
+TEST(FlightLog, AGliderWithoutATailLogsTheRollOfItsMassInPlaceOfDelta) {
+  // Given a noise-free log of Seawing rolling its movable mass: columns m0, rp1, gamma, no delta
+  SyntheticLogOptions opt;
+  opt.noise = {0.0, 0.0, 0.0};
+  const CsvTable table = synthetic_log(
+      load_scenario_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/identification/seawing_spiral_roll_hold.yaml"),
+      opt);
+  ASSERT_LT(table.column("delta"), 0);
+  const std::string path = ::testing::TempDir() + "/seawing_spiral.csv";
+  write_csv_table(table, path);
+  // When it is read for a vehicle with a rolling mass and no tail
+  LogRequirements req;
+  req.delta = false;
+  req.gamma = true;
+  const FlightLog log = read_flight_log(path, req);
+  // Then the roll is the logged one, the tail angle 0
+  EXPECT_EQ(log.u.front().gamma, 0.0);
+  EXPECT_NEAR(log.u.back().gamma, 0.7853981633974483, 1e-9);
+  EXPECT_EQ(log.u.back().gamma, table.rows.back()[static_cast<std::size_t>(table.column("gamma"))]);
+  for (const Input& u : log.u) EXPECT_EQ(u.delta, 0.0);
+  // and read for a vehicle with a tail it is refused for its missing delta, naming the reason
+  const std::string e = error_of(path);
+  EXPECT_NE(e.find(path + ": missing column 'delta' (the vehicle's tail angle"), std::string::npos) << e;
+  // while a tail log read for a rolling mass is refused for its missing gamma
+  const std::string tail = temp_file("tail.csv", std::string(kHeader) + "0,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  req.delta = true;
+  EXPECT_NE(error_of(tail, req).find("missing column 'gamma' (the roll of the vehicle's movable mass"),
+            std::string::npos);
+}
+
 TEST(FlightLog, MissingColumnNamesFileColumnAndReason) {
   const std::string path = temp_file("no_rp1.csv", "t,x,y,z,phi,theta,psi,w1,w2,w3,m0,delta\n0,0,0,0,0,0,0,0,0,0,0,0\n");
   const std::string e = error_of(path);

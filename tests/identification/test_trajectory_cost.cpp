@@ -154,3 +154,46 @@ TEST(TrajectoryCost, SteadyGlideStartNeedsAStraightGlide) {
   // and the measured initial state accepts it
   EXPECT_NO_THROW(TrajectoryCost({log}, CostWeights{}, ReplaySettings{}));
 }
+
+TEST(TrajectoryCost, ARolledMassIsReplayedAsLogged) {
+  // Given a noise-free log of Seawing's spiral: its movable mass rolled 45 deg at 20 s and held
+  const Scenario sc = scenario("seawing_spiral_roll_hold");
+  SyntheticLogOptions opt;
+  opt.noise = {0.0, 0.0, 0.0};
+  LogRequirements req;
+  req.delta = false;
+  req.gamma = true;
+  const FlightLog log = flight_log_from_table(synthetic_log(sc, opt), "seawing_spiral", req);
+  ReplaySettings rs = steady_replay();
+  rs.max_step = 0.05;
+  const TrajectoryCost cost({log}, CostWeights{}, rs);
+  // Then Seawing's replay turns with the log, to a few tenths of a millimetre
+  const ReplayErrors e = cost.errors(sc.vehicle, 0);
+  EXPECT_FALSE(e.diverged);
+  EXPECT_LT(e.position, 1e-3);
+  EXPECT_LT(e.orientation, 0.02 * kPi / 180.0);
+  // while the same vehicle without its rolling mass glides straight on, far from the log
+  VehicleParams unrolled = sc.vehicle;
+  unrolled.actuators.gamma.used = false;
+  EXPECT_GT(cost.errors(unrolled, 0).position, 100.0 * e.position);
+}
+
+TEST(TrajectoryCost, SteadyGlideStartNeedsTheMassUnrolled) {
+  // Given a Seawing log whose first row has the movable mass rolled
+  SyntheticLogOptions opt;
+  opt.noise = {0.0, 0.0, 0.0};
+  CsvTable t = synthetic_log(scenario("seawing_spiral_roll_hold"), opt);
+  const int g = t.column("gamma");
+  for (auto& row : t.rows) row[static_cast<std::size_t>(g)] = 0.5;
+  LogRequirements req;
+  req.delta = false;
+  req.gamma = true;
+  const FlightLog log = flight_log_from_table(t, "rolled.csv", req);
+  // Then a steady-glide initial state is refused, naming the file and the column
+  try {
+    TrajectoryCost({log}, CostWeights{}, steady_replay());
+    FAIL() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("rolled.csv:2: column gamma"), std::string::npos) << e.what();
+  }
+}

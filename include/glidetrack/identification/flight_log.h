@@ -3,10 +3,13 @@
 // that `glidetrack simulate` writes (loop/log_layout.h) or a user's own data in that format,
 //   t,x,y,z,phi,theta,psi,v1,v2,v3,w1,w2,w3,m0,rp1,delta,m0_cmd,rp1_cmd,delta_cmd
 // t [s]; position in the inertial NED frame [m]; ZYX Euler angles [rad]; body velocity
-// [m/s]; body rates [rad/s]; achieved inputs m0 [kg], rp1 [m], delta [rad].
+// [m/s]; body rates [rad/s]; achieved inputs m0 [kg], rp1 [m], and the steering input of the
+// vehicle: the tail angle delta [rad], or the roll gamma [rad] of a movable mass that rolls
+// (a glider without a tail logs gamma in place of delta).
 //
 // Column order is free and unused columns may be absent. Always needed: t, phi, theta, psi
-// (the attitude sets the direction of gravity), m0, rp1, delta (the replayed inputs).
+// (the attitude sets the direction of gravity), m0, rp1 and the steering inputs the vehicle
+// has, delta and/or gamma (the replayed inputs; an input the vehicle lacks is held at 0).
 // Needed when their cost weight is non-zero: x, y, z and w1, w2, w3. Optional: v1, v2, v3
 // (a robot rarely measures its body velocity; without them the initial body velocity is
 // estimated from the positions, see estimate_initial_state()). The *_cmd columns are not used.
@@ -32,6 +35,8 @@ class DataError : public std::runtime_error {
 struct LogRequirements {
   bool position = true;          ///< x, y, z
   bool angular_velocity = true;  ///< w1, w2, w3
+  bool delta = true;             ///< the tail angle: the vehicle has a tail
+  bool gamma = false;            ///< the movable mass's roll: the vehicle rolls it to turn
 };
 
 /// A validated log. Times are uniformly spaced (to 1 % of the step), strictly increasing and
@@ -40,7 +45,7 @@ struct FlightLog {
   std::string source;            ///< file path (or name) for messages
   std::vector<double> t;         ///< sample times [s]
   std::vector<Vector12> x;       ///< measured state; absent groups are zero
-  std::vector<Input> u;          ///< achieved inputs
+  std::vector<Input> u;          ///< achieved inputs; delta and gamma are 0 where not required
   bool has_position = false;
   bool has_body_velocity = false;
   bool has_angular_velocity = false;

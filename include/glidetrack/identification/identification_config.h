@@ -67,4 +67,9 @@ struct IdentificationConfig {
 /// Reads and checks a run file and every vehicle and scenario file it names.
 IdentificationConfig load_identification_config(const std::string& path);
 
+/// The columns the run's logs must hold: position and body rates where their cost weight is
+/// non-zero, and the steering inputs of the start vehicle (delta for a tail, gamma for a
+/// rolling mass).
+LogRequirements log_requirements(const IdentificationConfig& config);
+
 }  // namespace glidetrack

@@ -60,6 +60,9 @@ struct ReplaySettings {
 
 /// Largest |delta| [rad] at a log's first sample that still counts as a straight glide.
 inline constexpr double kStraightGlideDelta = 0.01;
+/// Largest |gamma| [rad] (the movable mass's roll) at a log's first sample that still counts
+/// as a straight glide.
+inline constexpr double kStraightGlideGamma = 0.01;
 
 /// Per-sample cost of a sample a diverged replay did not reach (or of every sample of a log
 /// whose candidate vehicle has no steady glide to start from).
@@ -85,7 +88,9 @@ class TrajectoryCost {
  public:
   /// Prepares the replays. Throws std::invalid_argument on bad weights or settings, or a
   /// DataError if a log lacks a column that a non-zero weight needs, or starts with
-  /// |delta| > kStraightGlideDelta when the initial state is a steady glide.
+  /// |delta| > kStraightGlideDelta or |gamma| > kStraightGlideGamma when the initial state is a
+  /// steady glide. Each replay moves the input channels its vehicle has (VehicleParams::actuators)
+  /// and holds the others at 0.
   TrajectoryCost(std::vector<FlightLog> logs, const CostWeights& weights, const ReplaySettings& settings);
 
   std::size_t logs() const { return prepared_.size(); }
