@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 
 #include "glidetrack/identification/parameter_choice.h"
 #include "glidetrack/io/vehicle_file.h"
@@ -54,11 +55,22 @@ std::vector<ParameterChoice> read_parameters(const ConfigNode& node, const Vehic
       p.fail("expected a range whose min is below its max, got min = " + significant(c.min, 9, kInMessage) +
              ", max = " + significant(c.max, 9, kInMessage));
     const VehicleParameterInfo& info = identifiable_parameters()[static_cast<std::size_t>(c.index)];
+    // A field that does not enter this vehicle's equations would only add a flat direction.
+    if (!describes(info, start.mass_model))
+      p.fail("expected a parameter of " + vehicle_file + ", a " +
+             (start.mass_model == MassModel::kRigidBody ? "rigid-body" : "lumped") + " vehicle: " + name +
+             " belongs to the " +
+             (info.scope == ParameterScope::kLumped ? "lumped model (mass_model: lumped)"
+                                                    : "rigid-body model (mass_model: rigid_body)"));
+    if (!acts_on(info, start))
+      p.fail("expected a parameter that acts on " + vehicle_file + ": " + name +
+             " multiplies the tail angle, and the vehicle has no tail");
     if (info.must_be_positive && !(c.min > 0.0))
       p.at("min").fail(std::string("expected min > 0: ") + name + " must stay positive, got " +
                        significant(c.min, 9, kInMessage));
-    if (name == "m_w" && c.min < 0.0)
-      p.at("min").fail("expected min >= 0: m_w cannot be negative, got " + significant(c.min, 9, kInMessage));
+    if (info.must_be_non_negative && c.min < 0.0)
+      p.at("min").fail(std::string("expected min >= 0: ") + name + " cannot be negative, got " +
+                       significant(c.min, 9, kInMessage));
     const double v = vehicle_parameter(start, c.index);
     if (!(v >= c.min && v <= c.max))
       p.fail("expected a range that contains the start value " + significant(v, 9, kInMessage) + " of " + vehicle_file +
@@ -121,6 +133,15 @@ IdentificationConfig load_identification_config(const std::string& path) {
   if (root.has("truth_vehicle")) {
     c.truth_vehicle_file = root.get_file("truth_vehicle");
     c.truth = load_vehicle_file(c.truth_vehicle_file);
+    // The truth columns compare field by field, so both must be the same kind of vehicle.
+    const auto kind = [](const VehicleParams& v) {
+      return std::string(v.mass_model == MassModel::kRigidBody ? "a rigid body" : "a lumped vehicle") +
+             (v.actuators.delta.used ? " with a tail" : "") + (v.actuators.gamma.used ? " with a rolling mass" : "");
+    };
+    if (kind(*c.truth) != kind(c.start))
+      root.at("truth_vehicle")
+          .fail("expected a vehicle of the start vehicle's kind (" + kind(c.start) + ", " + c.vehicle_file +
+                "), got " + kind(*c.truth));
   }
   c.parameters = read_parameters(root.at("parameters"), c.start, c.vehicle_file);
 

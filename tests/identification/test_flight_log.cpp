@@ -7,6 +7,7 @@
 
 #include "glidetrack/identification/flight_log.h"
 #include "glidetrack/identification/synthetic_log.h"
+#include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/vehicle_parameters.h"
 #include "glidetrack/model/kinematics.h"
 
@@ -186,4 +187,36 @@ TEST(VehicleParameters, EveryNameReachesItsField) {
   EXPECT_EQ(rigid, 27u);
   EXPECT_EQ(vehicle_parameter(p, vehicle_parameter_index("hull_com_z")), p.rigid.hull_com[2]);
   EXPECT_THROW(vehicle_parameter_index("C_X"), std::invalid_argument);
+}
+
+TEST(VehicleParameters, TailTermsActOnlyOnAVehicleWithATailAndAddedMassesStayNonNegative) {
+  // Given the Miniglider (lumped, a tail) and Seawing (a rigid body that rolls its mass instead)
+  const VehicleParams mini = miniglider_params();
+  const VehicleParams seawing = load_vehicle_file(std::string(GLIDETRACK_SOURCE_DIR) + "/config/vehicles/seawing.yaml");
+  const auto info = [](const char* name) {
+    return identifiable_parameters()[static_cast<std::size_t>(vehicle_parameter_index(name))];
+  };
+  // Then the tail terms act on the Miniglider only, the sideslip and damping terms on both
+  for (const char* tail : {"C_D_delta", "C_Fs_delta", "C_MY_delta"}) {
+    EXPECT_TRUE(acts_on(info(tail), mini)) << tail;
+    EXPECT_FALSE(acts_on(info(tail), seawing)) << tail;
+  }
+  for (const char* both : {"C_MY_beta", "K_q3"}) EXPECT_TRUE(acts_on(info(both), seawing)) << both;
+  // and each mass field acts on its own mass model only
+  EXPECT_FALSE(acts_on(info("m1"), seawing));
+  EXPECT_FALSE(acts_on(info("Z_wdot"), mini));
+  EXPECT_TRUE(acts_on(info("Z_wdot"), seawing));
+  // and the sign each field must keep is the one validate(VehicleParams) asks for
+  for (const char* nn : {"m_w", "X_udot", "Z_wdot", "M_qdot"}) {
+    EXPECT_TRUE(info(nn).must_be_non_negative) << nn;
+    EXPECT_FALSE(info(nn).must_be_positive) << nn;
+  }
+  for (const char* any : {"r_w3", "Z_qdot", "hull_com_z", "C_M0"}) {
+    EXPECT_FALSE(info(any).must_be_non_negative) << any;
+    EXPECT_FALSE(info(any).must_be_positive) << any;
+  }
+  EXPECT_TRUE(info("hull_J2").must_be_positive);
+  VehicleParams negative = seawing;
+  negative.rigid.added_mass.Z_wdot = -1.0;
+  EXPECT_THROW(validate(negative), std::invalid_argument);
 }

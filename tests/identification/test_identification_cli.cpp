@@ -242,6 +242,47 @@ TEST(IdentifyCli, UnknownParametersAndRangesWithoutTheStartValueAreBadInput) {
   EXPECT_NE(r.err.find("expected a range that contains the start value 1.985"), std::string::npos) << r.err;
 }
 
+TEST(IdentifyCli, ParametersThatDoNotActOnTheVehicleAreBadInput) {
+  // Given run files for Seawing, a rigid body without a tail that turns by rolling its mass
+  TempDir dir;
+  const auto run_with = [&](const std::string& parameters, const std::string& extra = "") {
+    write_text(dir.file("run.yaml"),
+               "vehicle: " + kSource + "/config/vehicles/seawing.yaml\n" + extra + "parameters:\n" + parameters +
+                   "logs:\n  - name: spiral\n    synthetic: {scenario: " + kSource +
+                   "/config/identification/seawing_spiral_roll_hold.yaml}\npso: {particles: 4, max_iterations: 1}\n");
+    return run_cli({"identify", dir.file("run.yaml"), "--out", dir.file("out"), "--no-plots", "--quiet"}, dir);
+  };
+  // Then a field of the lumped model is refused at its key, naming the model it belongs to
+  CliResult r = run_with("  m1: {min: 1.0, max: 30.0}\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("run.yaml:3: parameters.m1: expected a parameter of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("m1 belongs to the lumped model"), std::string::npos) << r.err;
+  // and so is a tail term, which multiplies a tail angle the vehicle does not have
+  r = run_with("  C_MY_delta: {min: -1.0, max: 1.0}\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("C_MY_delta multiplies the tail angle, and the vehicle has no tail"), std::string::npos)
+      << r.err;
+  // and an added mass whose range reaches below zero
+  r = run_with("  Z_wdot: {min: -1.0, max: 100.0}\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("parameters.Z_wdot.min: expected min >= 0: Z_wdot cannot be negative"), std::string::npos)
+      << r.err;
+  // and a truth vehicle of another kind, whose fields the report could not compare
+  r = run_with("  K_q3: {min: -2.0, max: -0.1}\n", "truth_vehicle: " + kSource + "/config/vehicles/miniglider.yaml\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("truth_vehicle: expected a vehicle of the start vehicle's kind (a rigid body with a rolling "
+                       "mass"),
+            std::string::npos)
+      << r.err;
+  // while the rigid body's own fields are run, its logs holding gamma and no delta
+  r = run_with("  K_q3: {min: -2.0, max: -0.1}\n  Z_wdot: {min: 10.0, max: 100.0}\n");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string log = read_text(dir.file("out/logs/spiral.csv"));
+  const std::string header = log.substr(0, log.find('\n'));
+  EXPECT_NE(header.find(",gamma,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("delta"), std::string::npos) << header;
+}
+
 TEST(FitCoefficientsCli, ATable1ForceTableGivesBackTable1) {
   // Given a noise-free table generated from the Table 1 vehicle file
   TempDir dir;

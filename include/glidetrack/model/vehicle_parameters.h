@@ -24,12 +24,20 @@ enum class ParameterScope {
 struct VehicleParameterInfo {
   const char* name;    ///< e.g. "K_q2"
   const char* unit;    ///< e.g. "m s/rad"
-  bool must_be_positive;  ///< validate(VehicleParams) requires > 0 (masses, inertias); m_w must be >= 0
+  bool must_be_positive;  ///< validate(VehicleParams) requires > 0 (masses, inertias)
   ParameterScope scope = ParameterScope::kHydrodynamic;
+  bool must_be_non_negative = false;  ///< validate requires >= 0 (m_w, the diagonal added masses)
+  /// A tail term of Eq. (4) (C_D_delta, C_Fs_delta, C_MY_delta): it multiplies delta, so it acts
+  /// only on a vehicle with a tail.
+  bool tail_term = false;
 };
 
 /// Whether the field describes a vehicle of this mass model.
 bool describes(const VehicleParameterInfo& info, MassModel model);
+
+/// Whether the field changes the motion of `vehicle`: it describes its mass model, and a tail
+/// term needs a tail. A field that does not act cannot be seen in any log of that vehicle.
+bool acts_on(const VehicleParameterInfo& info, const VehicleParams& vehicle);
 
 /// Every identifiable field: the paper's lumped fields and the coefficients in vehicle-file
 /// order, then the rigid-body fields (rigid.added_mass.*, hull_J1..3 of rigid.hull_inertia,
