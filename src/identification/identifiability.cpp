@@ -18,6 +18,8 @@ void validate(const IdentifiabilitySettings& s) {
     throw std::invalid_argument("identifiability: sensitivity_change must be in (0, 1)");
   if (!(std::isfinite(s.fd_relative_step) && s.fd_relative_step > 0.0 && s.fd_relative_step < 0.1))
     throw std::invalid_argument("identifiability: fd_relative_step must be in (0, 0.1)");
+  if (!(std::isfinite(s.residual_variance) && s.residual_variance >= 0.0))
+    throw std::invalid_argument("identifiability: residual_variance must be >= 0 (0: estimated)");
 }
 
 Eigen::MatrixXd residual_jacobian(const TrajectoryCost& cost, const VehicleParams& at, const std::vector<int>& indices,
@@ -68,7 +70,9 @@ IdentifiabilityReport analyse_identifiability(const TrajectoryCost& cost, const 
   Eigen::Index used = 0;
   for (Eigen::Index i = 0; i < m; ++i)
     if (r0[i] != 0.0 || G.row(i).squaredNorm() > 0.0) ++used;
-  rep.residual_variance = r0.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(used - n, 1));
+  rep.residual_variance_estimate = r0.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(used - n, 1));
+  rep.residual_variance =
+      settings.residual_variance > 0.0 ? settings.residual_variance : rep.residual_variance_estimate;
 
   // Scaled information matrix and its eigen-decomposition: directions of (numerically) zero
   // curvature are not identifiable, and every parameter taking part in them gets an infinite

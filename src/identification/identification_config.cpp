@@ -223,10 +223,12 @@ IdentificationConfig load_identification_config(const std::string& path) {
   }
   if (root.has("identifiability")) {
     const ConfigNode i = root.at("identifiability");
-    require_map(i, "a map {well_determined_rel_se, sensitivity_change}");
-    i.allow_keys({"well_determined_rel_se", "sensitivity_change"});
+    require_map(i, "a map {well_determined_rel_se, sensitivity_change, residual_variance}");
+    i.allow_keys({"well_determined_rel_se", "sensitivity_change", "residual_variance"});
     c.identifiability.well_determined_rel_se =
         read_positive(i, "well_determined_rel_se", c.identifiability.well_determined_rel_se);
+    // Absent: estimated from the residuals (the struct's 0).
+    c.identifiability.residual_variance = read_positive(i, "residual_variance", c.identifiability.residual_variance);
     if (i.has("sensitivity_change"))
       c.identifiability.sensitivity_change = i.get_double("sensitivity_change", 1e-6, 0.5);
     i.finish();

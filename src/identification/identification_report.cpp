@@ -36,6 +36,16 @@ std::string partner(const IdentificationResult& r, const ParameterIdentifiabilit
   return name + " (" + signed_fixed(p.max_correlation, 2) + ")";
 }
 
+// Which s^2 scales the standard errors: the residuals' own, or the run file's (noise-free logs,
+// whose residuals would make every parameter look exact).
+std::string residual_variance_text(const IdentifiabilitySettings& s, const IdentifiabilityReport& rep) {
+  if (s.residual_variance <= 0.0) return "residual variance s^2 = " + significant(rep.residual_variance, 4);
+  return "s^2 = " + significant(rep.residual_variance, 4) +
+         " set by the run file (identifiability.residual_variance: the errors at the sensor noise the cost "
+         "weights stand for; the residuals alone give s^2 = " +
+         significant(rep.residual_variance_estimate, 4) + ")";
+}
+
 int weighted_groups(const CostWeights& w) {
   return (w.position > 0.0) + (w.orientation > 0.0) + (w.angular_velocity > 0.0);
 }
@@ -106,8 +116,7 @@ std::string identification_report(const std::string& config_file, const Identifi
   o << "\n" << well << " of " << r.parameters.size() << " parameters are well determined.\n\n";
   o << "How to read the table (docs/identification.md): *std. error* is the marginal standard error from the "
        "Gauss-Newton information matrix of the weighted residuals at the identified vehicle, scaled by the "
-       "residual variance s^2 = "
-    << significant(r.identifiability.residual_variance, 4)
+    << residual_variance_text(is, r.identifiability)
     << "; it accounts for every other chosen parameter being estimated as well. *If others known* is the "
        "error with all other parameters fixed: a large ratio between the two means the logs see the parameter "
        "but cannot tell it apart from its most correlated partner. A parameter is **well determined** when its "

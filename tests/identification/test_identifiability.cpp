@@ -81,6 +81,33 @@ TEST(Identifiability, StandardErrorsScaleWithTheSensorNoise) {
   EXPECT_NEAR(half.residual_variance, 0.25, 0.03);
 }
 
+TEST(Identifiability, AFixedResidualVarianceGivesNoiseFreeLogsTheErrorsOfTheWeightsNoise) {
+  // Given the same glide logged with the documented noise and without noise, weights 1/sigma^2
+  const VehicleParams truth = miniglider_params();
+  const std::vector<ParameterChoice> c = choose({"C_D0", "C_L_alpha", "K_q2", "m1"}, truth, 0.5);
+  const TrajectoryCost noisy({make_log("glide_pitch_steps", 1.0, 3)}, CostWeights{}, steady_replay());
+  const TrajectoryCost clean({make_log("glide_pitch_steps", 0.0, 3)}, CostWeights{}, steady_replay());
+  IdentifiabilitySettings fixed;
+  fixed.residual_variance = 1.0;
+  const IdentifiabilityReport measured = analyse_identifiability(noisy, truth, indices(c), {});
+  const IdentifiabilityReport estimated = analyse_identifiability(clean, truth, indices(c), {});
+  const IdentifiabilityReport at_weights = analyse_identifiability(clean, truth, indices(c), fixed);
+  // Then from its own residuals the noise-free log would call every parameter near exact
+  EXPECT_LT(estimated.residual_variance, 1e-3);
+  // while with s^2 fixed at 1 it gets the errors the noisy log measures, to the s^2 of its noise
+  EXPECT_EQ(at_weights.residual_variance, 1.0);
+  EXPECT_EQ(at_weights.residual_variance_estimate, estimated.residual_variance);
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    EXPECT_LT(estimated.parameters[j].std_error, 0.05 * at_weights.parameters[j].std_error) << c[j].name;
+    EXPECT_NEAR(at_weights.parameters[j].std_error / measured.parameters[j].std_error,
+                1.0 / std::sqrt(measured.residual_variance), 0.05)
+        << c[j].name;
+  }
+  // and a negative value is not a variance (0 means: estimate it)
+  fixed.residual_variance = -1.0;
+  EXPECT_THROW(validate(fixed), std::invalid_argument);
+}
+
 TEST(Identifiability, ReportedStandardErrorsAreCalibrated) {
   // Given 100 noise realisations of one glide, and the least-squares estimate of three
   // parameters from each (the polish, started at the truth)

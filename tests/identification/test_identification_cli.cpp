@@ -283,6 +283,16 @@ TEST(IdentifyCli, ParametersThatDoNotActOnTheVehicleAreBadInput) {
   EXPECT_EQ(header.find("delta"), std::string::npos) << header;
 }
 
+TEST(IdentifyCli, AResidualVarianceToFixMustBePositive) {
+  TempDir dir;
+  write_text(dir.file("log.csv"), glide_log_text());
+  write_text(dir.file("run.yaml"), run_file(dir.file("log.csv"), kOneParameter) +
+                                       "identifiability: {residual_variance: 0.0}\n");
+  const CliResult r = run_cli({"identify", dir.file("run.yaml"), "--out", dir.file("out"), "--no-plots"}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("identifiability.residual_variance"), std::string::npos) << r.err;
+}
+
 TEST(FitCoefficientsCli, ATable1ForceTableGivesBackTable1) {
   // Given a noise-free table generated from the Table 1 vehicle file
   TempDir dir;

@@ -8,7 +8,9 @@
 // least-squares estimate
 //   Cov = s^2 F^-1,   s^2 = |r(p*)|^2 / (m - n)
 // (m weighted residuals, n parameters; s^2 rescales for weights that are not exactly
-// 1/sigma^2). From it:
+// 1/sigma^2). Noise-free (synthetic) logs leave residuals at round-off, so s^2 from them would
+// make every parameter look exact; IdentifiabilitySettings::residual_variance then fixes s^2,
+// at 1 the errors the sensor noise of the weights' sigma would give. From it:
 // - std_error: the marginal standard error sqrt(Cov_jj), which accounts for every other
 //   parameter being estimated too. A parameter that trades off exactly against others (a
 //   direction of F with zero curvature) gets an infinite standard error.
@@ -31,6 +33,9 @@ struct IdentifiabilitySettings {
   double well_determined_rel_se = 0.02;  ///< threshold on std_error / |value|, > 0
   double sensitivity_change = 0.10;      ///< relative move for the one-at-a-time cost change, > 0
   double fd_relative_step = 1e-4;        ///< finite-difference step relative to |value|, > 0
+  /// s^2 of the covariance: 0 estimates it from the residuals, |r|^2 / (m - n); a value > 0
+  /// fixes it (1: the weights are exactly 1/sigma^2 of the sensor noise, for noise-free logs).
+  double residual_variance = 0.0;
 };
 
 /// Throws std::invalid_argument naming the first field out of range.
@@ -51,7 +56,8 @@ struct ParameterIdentifiability {
 struct IdentifiabilityReport {
   std::vector<ParameterIdentifiability> parameters;  ///< in the order of `indices`
   double cost = 0.0;                 ///< J(p*)
-  double residual_variance = 0.0;    ///< s^2
+  double residual_variance = 0.0;    ///< s^2 used: the estimate, or the fixed value of the settings
+  double residual_variance_estimate = 0.0;  ///< |r|^2 / (m - n), whichever s^2 is used
   int rank = 0;                      ///< numerical rank of F (after scaling by |value|)
   Eigen::MatrixXd correlation;       ///< correlation matrix; NaN rows for non-identifiable parameters
 };

@@ -9,7 +9,7 @@
 //     - {name: glide, file: logs/glide.csv}                 # a log.csv, relative to this file
 //     - {name: spiral, file: logs/spiral.csv, holdout: true} # replayed for the report, not fitted
 //     - name: synthetic_glide                               # or simulated from a scenario file
-//       synthetic: {scenario: glide.yaml, seed: 1,
+//       synthetic: {scenario: glide.yaml, seed: 1,     # noise 0 on every channel: noise-free
 //                   noise: {position: 0.05, orientation: 0.0174533, angular_rate: 0.01}}
 //   cost:       {weights: {position: 400, orientation: 3282.8, angular_velocity: 10000}}
 //   replay:     {max_step: 0.1, input_hold: midpoint, initial_state: measured,
@@ -18,7 +18,8 @@
 //                stagnation_tolerance: 1e-6, seed: 1, threads: 0,
 //                inertia: 0.72984, cognitive: 1.49618, social: 1.49618}
 //   refinement: {max_iterations: 20, relative_tolerance: 1e-9}   # 0 iterations: swarm only
-//   identifiability: {well_determined_rel_se: 0.02, sensitivity_change: 0.1}
+//   identifiability: {well_determined_rel_se: 0.02, sensitivity_change: 0.1,
+//                     residual_variance: 1.0}   # optional; absent: estimated from the residuals
 //
 // cost, replay, pso, refinement and identifiability and each of their keys are optional; the defaults are
 // those of the structs (CostWeights, ReplaySettings, PsoSettings, RefinementSettings,
