@@ -68,7 +68,8 @@ std::string write_report(const BenchmarkSpec& spec, Split split, const std::vect
   return summary;
 }
 
-// run.json of a benchmark or a merge: the split, its seed, the controllers and threads.
+// run.json of a benchmark or a merge: the split, its seed, the controllers, threads and the
+// vehicle's actuators.
 RunRecord benchmark_record(const std::string& command, const std::string& file, const BenchmarkSpec& spec, Split split,
                            const std::filesystem::path& out, int threads) {
   RunRecord record(command, file, out);
@@ -77,6 +78,7 @@ RunRecord benchmark_record(const std::string& command, const std::string& file, 
   record.extra()["seed"] = split_settings(spec, split).seed;
   record.extra()["controllers"] = spec.controllers.size();
   record.extra()["threads"] = threads;
+  record.extra()["actuators"] = actuators_json(spec.sim.limits);
   return record;
 }
 

@@ -97,6 +97,8 @@ int run_robot(const RunRobotOptions& opt) {
     reason = StopReason::kClock;
   else if (r.cycles == 0)
     reason = StopReason::kNoConnection;
+  info.extra["vehicle"] = cfg.vehicle_file;
+  info.extra["actuators"] = actuators_json(cfg.vehicle.actuators);
   info.extra["controller"] = cfg.controller.name;
   info.extra["reference"] = cfg.reference_name;
   info.extra["server"] = cfg.link.host + ":" + std::to_string(cfg.link.port);

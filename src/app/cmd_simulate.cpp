@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack simulate SCENARIO.yaml --out DIR
 // Runs the open-loop scenario and writes DIR/log.csv (one row per control step, columns of
-// loop/log_layout.h) and DIR/run.json (io/run_info.h). Exit 1 if the state turns non-finite or the
+// loop/log_layout.h) and DIR/run.json (io/run_info.h, with the vehicle's actuators). Exit 1 if the state turns non-finite or the
 // log cannot be written, 130/143 on SIGINT/SIGTERM: the log is then complete up to its last row
 // and run.json records why the run stopped (stop_reason non_finite, write_error, interrupted).
 // A run whose log would exceed --max-log-size is refused before it starts (exit 2).
@@ -112,6 +112,7 @@ int run_simulate(SimulateOptions opt) {
   info.t_end = write_failed ? static_cast<double>(std::max(rows_in_file - 1, 0L)) * sc.settings.control_period
                             : (interrupted ? t_logged : result.t_end);
   info.extra["vehicle"] = sc.vehicle_file;
+  info.extra["actuators"] = actuators_json(sc.settings.limits);
   info.extra["duration_s"] = sc.settings.duration;
   info.extra["step_s"] = sc.settings.dt;
   info.extra["control_period_s"] = sc.settings.control_period;

@@ -4,8 +4,9 @@
 // by simulation/study_file.h: every trajectory with every controller. Writes
 // DIR/<trajectory>/<controller>/log.csv (.../trial_<k>/log.csv for an experiment study),
 // DIR/rms.json (DIR/budget.json for an error budget), DIR/table.md, DIR/run.json and, unless
-// --no-plots, the figures (scripts/plot_study.py, plot_experiment.py or plot_budget.py). On a
-// terminal a progress line counts the runs or trials.
+// --no-plots, the figures (scripts/plot_study.py, plot_experiment.py or plot_budget.py), which
+// read the vehicle's actuators from a run.json written before them. On a terminal a progress
+// line counts the runs or trials.
 // Exit codes: 0 done; 1 a run turned non-finite, a log could not be written or plotting failed;
 // 2 bad input (a study whose logs would exceed --max-log-size included); 130/143 on SIGINT/SIGTERM.
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <variant>
 
 #include "cli_support.h"
 #include "command_registry.h"
@@ -73,6 +75,9 @@ int run_study_command(StudyOptions opt) {
   info.extra["kind"] = study.kind();
   info.extra["threads"] = threads;
   if (const std::optional<std::uint64_t> seed = study.seed()) info.extra["seed"] = *seed;
+  info.extra["actuators"] = actuators_json(study.sim().limits);
+  if (const ExperimentStudy* e = std::get_if<ExperimentStudy>(&study.spec))
+    info.extra["tank"] = tank_json(e->settings.tank.geometry);
 
   StudyReport report;
   try {
@@ -101,17 +106,19 @@ int run_study_command(StudyOptions opt) {
 
   if (!opt.quiet) std::cout << report.table << "\n";
 
-  const int plot_status = opt.no_plots ? 0 : run_plot_script(study.figure_script(), opt.out, opt.quiet);
-
   info.integrator = integrator_name(study.sim().integrator);
   info.control_steps = report.control_steps;
   info.t_end = report.t_end;
   info.extra["runs"] = report.run_count;
   info.extra["simulation_wall_time_s"] = sim_wall;
-  info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
+  info.extra["plots"] = opt.no_plots ? "skipped" : "drawing";
   info.extra["run_results"] = study_run_results(report, out);
-  const int code = record.finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk,
-                                 report.all_completed ? StopReason::kCompleted : StopReason::kNonFinite);
+  const StopReason reason = report.all_completed ? StopReason::kCompleted : StopReason::kNonFinite;
+  // The figures read the actuators (and an experiment's tank) from run.json.
+  if (!opt.no_plots) record.write_before_figures(reason);
+  const int plot_status = opt.no_plots ? 0 : run_plot_script(study.figure_script(), opt.out, opt.quiet);
+  info.extra["plots"] = opt.no_plots ? "skipped" : (plot_status == 0 ? "written" : "failed");
+  const int code = record.finish(!report.all_completed || plot_status != 0 ? kExitFailure : kExitOk, reason);
   if (!opt.quiet)
     std::cout << "study written to " << opt.out << " (" << report.run_count << " runs, " << sim_wall
               << " s simulation)\n";

@@ -31,8 +31,41 @@ int RunRecord::finish(int code, StopReason reason, const std::string& message) {
   return code;
 }
 
+void RunRecord::write_before_figures(StopReason reason) {
+  RunInfo now = info_;
+  now.stop_reason = reason;
+  now.input_files = recorded_input_files();
+  now.wall_time_s = elapsed();
+  try {
+    write_run_info(now, (out_ / "run.json").string());
+  } catch (const std::exception&) {
+    // finish() writes the same file and reports the error with the command's exit code
+  }
+}
+
 double RunRecord::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+namespace {
+
+Json channel_json(const ChannelLimits& c, const char* unit) {
+  return Json{{"unit", unit}, {"min", c.min}, {"max", c.max}, {"rate", c.rate}, {"time_constant", c.time_constant}};
+}
+
+}  // namespace
+
+Json actuators_json(const ActuatorLimits& limits) {
+  Json j = Json::object();
+  if (limits.m0.used) j["m0"] = channel_json(limits.m0, "kg");
+  if (limits.rp1.used) j["rp1"] = channel_json(limits.rp1, "m");
+  if (limits.delta.used) j["delta"] = channel_json(limits.delta, "rad");
+  if (limits.gamma.used) j["gamma"] = channel_json(limits.gamma, "rad");
+  return j;
+}
+
+Json tank_json(const TankGeometry& tank) {
+  return Json{{"length", tank.length}, {"width", tank.width}, {"depth", tank.depth}};
 }
 
 }  // namespace glidetrack::app

@@ -104,6 +104,9 @@ TEST(CliBenchmark, TheFiguresAreDrawnAndPlotRedrawsThem) {
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
   }
   EXPECT_NE(read_text(dir.file("out/run.json")).find("\"plots\": \"written\""), std::string::npos);
+  // run.json records the actuators, for the figures of a worst case's log
+  EXPECT_NE(read_text(dir.file("out/run.json")).find(R"("m0": {"unit": "kg", "min": -0.0279, "max": 0.0225)"),
+            std::string::npos);
   // `glidetrack plot` knows a benchmark directory, and draws it in another format elsewhere
   const CliResult p = run_cli({"plot", dir.file("out"), "--format", "svg", "--out", dir.file("figures")}, dir);
   ASSERT_EQ(p.exit_code, 0) << p.err;

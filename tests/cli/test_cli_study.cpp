@@ -81,6 +81,12 @@ TEST(CliStudy, ShortSimulationStudyWritesTableRmsLogsAndFigures) {
   const glidetrack::Json run = glidetrack::Json::parse(read_text(dir.file("out/run.json")));
   EXPECT_EQ(run["kind"].get<std::string>(), "simulation");
   EXPECT_EQ(run["runs"].get<int>(), 16);  // 2 references x 8 controllers
+  // and the vehicle's actuators, whose ranges the figures draw: the Sec. 4.1 limits, in SI units
+  EXPECT_EQ(run["actuators"].dump(),
+            R"({"m0":{"unit":"kg","min":-0.0279,"max":0.0225,"rate":0.00172,"time_constant":0},)"
+            R"("rp1":{"unit":"m","min":-0.0555,"max":0.0445,"rate":0.0125,"time_constant":0},)"
+            R"("delta":{"unit":"rad","min":-1.92,"max":1.92,"rate":1.05,"time_constant":0}})");
+  EXPECT_EQ(run["plots"].get<std::string>(), "written");
   // and how long each run was: its log's rows and last time, summed and maxed for the study
   ASSERT_EQ(run["run_results"].size(), 16u) << run.dump();
   long rows = 0;
