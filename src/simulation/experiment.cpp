@@ -36,8 +36,9 @@ TrackingErrors errors_of(const Vector12& x, const ReferenceSample& r, const Erro
 
 // The columns of a trial log (experiment_log_columns()), made only for a trial that logs.
 struct TrialLog {
+  explicit TrialLog(const ActuatorLimits& limits) : base(BaseColumns::add(layout, limits)) {}
   LogLayout layout;
-  BaseColumns base = BaseColumns::add(layout);
+  BaseColumns base;
   TrackingColumns tracking = TrackingColumns::add(layout);
   StateColumns estimate = StateColumns::add(layout, "_hat");
   MeasurementColumns measurements = MeasurementColumns::add(layout);
@@ -55,7 +56,7 @@ double metric(const TrackingMetrics& m, const std::string& name) {
 
 }  // namespace
 
-std::vector<std::string> experiment_log_columns() { return TrialLog().layout.names(); }
+std::vector<std::string> experiment_log_columns(const ActuatorLimits& limits) { return TrialLog(limits).layout.names(); }
 
 Eigen::Matrix<double, 3, 12> CommandSensitivity::rms() const {
   if (samples == 0) return Eigen::Matrix<double, 3, 12>::Zero();
@@ -95,7 +96,7 @@ TrialMetrics run_trial(const ExperimentSettings& st, Controller& controller, con
                        WaterCurrent(st.current, Rng::stream(seed, kCurrentStream), st.sim.dt));
   std::optional<TrialLog> trial_log;
   if (log) {
-    trial_log.emplace();
+    trial_log.emplace(st.sim.limits);
     if (log->columns() != trial_log->row.size()) throw std::invalid_argument("run_trial: log has the wrong columns");
   }
 
@@ -269,7 +270,9 @@ std::vector<ExperimentRun> run_experiment_study(const ExperimentStudy& study, co
     ExperimentRun& run = runs[ri];
     std::unique_ptr<Controller> controller = make_controller(study.controllers[ci], model);
     std::unique_ptr<CsvLog> log;
-    if (!out_dir.empty()) log = std::make_unique<CsvLog>((trial_dir(ri, trial) / "log.csv").string(), experiment_log_columns());
+    if (!out_dir.empty())
+      log = std::make_unique<CsvLog>((trial_dir(ri, trial) / "log.csv").string(),
+                                     experiment_log_columns(study.settings.sim.limits));
     // Trial k of a trajectory draws the same noise, current and tank for every controller.
     const std::uint64_t seed = trial_seed(study.seed, static_cast<long>(ti), static_cast<long>(trial));
     run.trials[trial] = run_trial(study.settings, *controller, *study.trajectories[ti].second, seed, log.get());

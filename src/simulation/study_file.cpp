@@ -75,8 +75,9 @@ LogSet StudyFile::logs() const {
   return std::visit(Overloaded{[&](const SimulationStudy&) {
                                  return LogSet{static_cast<double>(jobs()), rows, tracking_log_columns().size()};
                                },
-                               [&](const ExperimentStudy&) {
-                                 return LogSet{static_cast<double>(jobs()), rows, experiment_log_columns().size()};
+                               [&](const ExperimentStudy& e) {
+                                 return LogSet{static_cast<double>(jobs()), rows,
+                                               experiment_log_columns(e.settings.sim.limits).size()};
                                },
                                [](const ErrorBudget&) { return LogSet{}; }},
                     spec);

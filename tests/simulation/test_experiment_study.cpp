@@ -3,6 +3,7 @@
 // ordering of the controllers, finiteness, determinism across thread counts and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,4 +135,62 @@ TEST(ExperimentStudy, BadStudyFilesNameKeyAndLine) {
   expect_error("C_D0: 1.1", "C_DD0: 1.1", "plant.scale.C_DD0");
   expect_error("sigma: [0.003, 0.003, 0.0]", "sigma: [0.003, -0.003, 0.0]", "current.sigma");
   expect_error("trials: 10", "trials: 0", "trials");
+}
+
+TEST(ExperimentStudy, ATrialOfAGliderWithoutATailLogsTheRollOfItsMass) {
+  // Given the experiment study flown by Seawing, which turns by rolling its movable mass: one
+  // short trial of a descending turn per controller
+  const std::string config = std::string(GLIDETRACK_SOURCE_DIR) + "/config/";
+  std::string text = slurp(study_path());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto pos = text.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    text.replace(pos, from.size(), to);
+  };
+  replace("../vehicles/miniglider.yaml", config + "vehicles/seawing.yaml");
+  replace("plant:\n  scale: {C_D0: 1.1, C_L_alpha: 0.9, C_M0: 1.1, m_w: 0.95}   # factors on the Table 1 values\n", "");
+  replace("../controllers/experiment.yaml", config + "controllers/seawing.yaml");
+  replace("duration: 420.0", "duration: 20.0");
+  replace("step: 0.01", "step: 0.05");
+  replace("initial_v_body: [0.05, 0.0, 0.0]", "initial_v_body: [0.3, 0.0, 0.0]");
+  for (const char* file : {"tanks/paper_tank.yaml", "sensors/default.yaml", "sensors/estimator_ekf.yaml"})
+    replace(std::string("../") + file, config + file);
+  replace("trials: 10", "trials: 1");
+  replace("  eq21: {type: eq21}\n  eq22: {type: eq22}",
+          "  turn:\n    type: sinusoidal\n    x: {sin: 120.0, omega: 0.0025}\n"
+          "    y: {offset: 120.0, cos: -120.0, omega: 0.0025}\n    z: {offset: 10.0, rate: 0.2}\n"
+          "    theta: {offset: -0.55}");
+  replace("paper:", "unused_paper:");
+  text = text.substr(0, text.find("unused_paper:"));
+  const auto base = std::filesystem::temp_directory_path() / "glidetrack_experiment_rolling_mass";
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  std::ofstream(base / "study.yaml") << text;
+  const ExperimentStudy study = read_experiment_study(ConfigNode::load_file((base / "study.yaml").string()));
+  ASSERT_TRUE(study.settings.sim.limits.gamma.used);
+  run_experiment_study(study, (base / "out").string(), 2);
+  // Then each log has the columns of Seawing's inputs, gamma and gamma_cmd, and no tail
+  const std::vector<std::string> columns = experiment_log_columns(study.settings.sim.limits);
+  EXPECT_NE(std::find(columns.begin(), columns.end(), "gamma_cmd"), columns.end());
+  EXPECT_EQ(std::find(columns.begin(), columns.end(), "delta"), columns.end());
+  EXPECT_EQ(columns.size(), experiment_log_columns().size());  // one steering input either way
+  for (const char* controller : {"proposed", "pid"}) {
+    std::istringstream log(slurp((base / "out" / "turn" / controller / "trial_0" / "log.csv").string()));
+    std::string header, line, last;
+    std::getline(log, header);
+    EXPECT_EQ(header.find(",delta"), std::string::npos) << controller;
+    const std::size_t at = header.find(",gamma,");
+    ASSERT_NE(at, std::string::npos) << controller;
+    // and the roll the controller commanded is logged: not zero throughout
+    const auto column = static_cast<std::size_t>(std::count(header.begin(), header.begin() + static_cast<long>(at), ',') + 1);
+    bool rolled = false;
+    while (std::getline(log, line)) {
+      std::istringstream fields(line);
+      std::string v;
+      for (std::size_t i = 0; i <= column; ++i) std::getline(fields, v, ',');
+      rolled = rolled || std::abs(std::stod(v)) > 1e-3;
+    }
+    EXPECT_TRUE(rolled) << controller;
+  }
+  std::filesystem::remove_all(base);
 }

@@ -21,6 +21,7 @@
 #include "glidetrack/io/json.h"
 #include "glidetrack/loop/control_cycle.h"
 #include "glidetrack/loop/water_current.h"
+#include "glidetrack/model/actuator_limits.h"
 #include "glidetrack/simulation/actuator_use.h"
 #include "glidetrack/simulation/plant.h"
 #include "glidetrack/simulation/tracking.h"
@@ -105,11 +106,12 @@ struct CommandSensitivity {
   Eigen::Matrix<double, 3, 12> rms() const;
 };
 
-/// Columns of a trial log: the tracking columns (truth; euler_limit is 1 where the true or the
+/// Columns of a trial log of a vehicle with these actuators: the tracking columns (truth, the
+/// inputs those the vehicle has, loop/log_layout.h; euler_limit is 1 where the true or the
 /// estimated attitude reached the Euler-angle limit), then the estimate
 /// (x_hat..w3_hat), the measurements of the cycle (NaN where none arrived) and the
 /// estimator's health, and the water current.
-std::vector<std::string> experiment_log_columns();
+std::vector<std::string> experiment_log_columns(const ActuatorLimits& limits = ActuatorLimits::paper());
 
 /// One trial: the plant (`settings.plant`, in the trial's current) and a control cycle with
 /// the simulated sensors and the estimator, in the simulation loop (loop/run_loop.h). The
