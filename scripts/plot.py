@@ -18,16 +18,19 @@ PATH is a log or a directory a command wrote; what it holds decides the figure:
   an open-loop log (a simulate directory or      states and inputs (plot_simulate.py)
     its log.csv, sim-robot's plant.csv)
 
-Angles are in degrees, r_p1 in mm and m0 in g; inputs are drawn commanded (dashed) against
-achieved (solid). Figures go next to what they plot, or into --out DIR, in --format png
-(default), pdf or svg; each file written is printed. Examples, after the runs of the
-README:
+Angles are in degrees, r_p1 in mm and m0 in g (cm and kg for a vehicle whose actuators reach
+10 cm and 100 g, as the run's run.json records them); inputs are drawn commanded (dashed)
+against achieved (solid), the steering input being the tail angle delta or, for a glider that
+turns by rolling its movable mass, its roll gamma. Figures go next to what they plot, or into
+--out DIR, in --format png (default), pdf or svg; each file written is printed. Examples,
+after the runs of the README:
 
     glidetrack plot out/paper_simulation                        # Figs. 4-5 of the study
     glidetrack plot out/paper_simulation --trajectories linear --format pdf
     glidetrack plot out/paper_simulation/sawtooth/pid/log.csv   # one run of the study
     glidetrack plot out/paper_experiment --trial 1              # Figs. 8, 9, 11
     glidetrack plot out/straight_glide                          # a simulate run
+    glidetrack plot out/seawing_spiral --show-limits            # Seawing, with its actuator ranges
     glidetrack plot out/identify --out out/figures
     glidetrack plot out/bench_test --format pdf                 # a tracking benchmark
 
@@ -41,9 +44,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import EXPERIMENT_COLUMNS, LOG_COLUMNS, LogError, controller_style  # noqa: E402
-
-BASE_COLUMNS = LOG_COLUMNS[:19]
+from plot_common import BASE_COLUMNS, EXPERIMENT_COLUMNS, LOG_COLUMNS, LogError, controller_style  # noqa: E402
 
 
 class BadInput(Exception):
@@ -64,7 +65,7 @@ def log_kind(path):
         return "tracking"
     if all(c in header for c in BASE_COLUMNS):
         return "open_loop"
-    raise BadInput("%s: not a glidetrack log (it lacks the columns t, x, ..., delta_cmd)" % path)
+    raise BadInput("%s: not a glidetrack log (it lacks the columns t, x, ..., m0_cmd, rp1_cmd)" % path)
 
 
 def _run_json(directory):
@@ -172,7 +173,7 @@ def plot_path(args):
         import plot_simulate
         info = _run_json(os.path.dirname(os.path.abspath(target)))
         title = "%s: %s" % (info.get("command", "open loop"), os.path.basename(info.get("scenario", target)))
-        print(plot_simulate.plot_simulate(target, out, title=title))
+        print(plot_simulate.plot_simulate(target, out, title=title, show_limits=args.show_limits))
         return 0
     import plot_study
     ctrl, title = _run_name(target)
@@ -197,7 +198,8 @@ def main(argv=None):
     parser.add_argument("--controllers",
                         help="simulation studies: controllers to overlay, or 'all' (default: proposed,baseline,pid)")
     parser.add_argument("--trial", type=int, default=0, help="experiment studies: the trial drawn (default: 0)")
-    parser.add_argument("--show-limits", action="store_true", help="draw the Sec. 4.1 actuator ranges on the inputs")
+    parser.add_argument("--show-limits", action="store_true",
+                        help="draw the actuator ranges the run's run.json records on the inputs")
     args = parser.parse_args(argv)
     try:
         return plot_path(args)

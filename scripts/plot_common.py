@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Shared helpers for the glidetrack figure scripts: reading simulation logs, unit
-conversion for plotting (angles in degrees, r_p1 in mm, m0 in g) and the controller styles.
+"""Shared helpers for the glidetrack figure scripts: reading simulation logs and the run.json
+beside them, the input panels of any vehicle (its actuators' ranges and units that suit them:
+angles in degrees, r_p1 in mm or cm, m0 in g or kg) and the controller styles.
 
 Logs are the CSV files written by the simulation (one header line, SI units, radians).
 Only python3, numpy and matplotlib (Debian 12: python3-numpy, python3-matplotlib) are used.
 """
+import json
 import os
 import sys
 
@@ -23,10 +25,35 @@ except ImportError:  # a python3 on PATH other than Debian's: try Debian's packa
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 
-# Columns every tracking log carries (SI units, angles in rad).
-LOG_COLUMNS = (
-    "t,x,y,z,phi,theta,psi,v1,v2,v3,w1,w2,w3,m0,rp1,delta,m0_cmd,rp1_cmd,delta_cmd,"
-    "x_d,y_d,z_d,theta_d,e_rho,e_z,e_theta,xi,e_psi").split(",")
+# Columns every log of a simulation carries (SI units, angles in rad; loop/log_layout.h): t,
+# the state of Eq. (1), and the inputs of every vehicle, achieved and commanded. The inputs of
+# its steering actuator, if it has one, follow: delta and delta_cmd (a tail) or gamma and
+# gamma_cmd (the roll of the movable mass), and are not required.
+STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "w1", "w2", "w3")
+BASE_COLUMNS = ("t",) + STATE_NAMES + ("m0", "rp1", "m0_cmd", "rp1_cmd")
+# ... and every tracking log (reference and tracking errors).
+LOG_COLUMNS = BASE_COLUMNS + ("x_d", "y_d", "z_d", "theta_d", "e_rho", "e_z", "e_theta", "xi", "e_psi")
+
+# The inputs a log may hold, in the order the figures draw them: the movable-mass shift and the
+# net buoyancy, then the steering input (column -> panel title without its letter).
+INPUT_TITLES = {
+    "rp1": r"movable mass $r_{p1}$",
+    "m0": r"net buoyancy $m_0$",
+    "delta": r"tail angle $\delta$",
+    "gamma": r"roll of the movable mass $\gamma$",
+}
+# The plot units of each input, (name, factor from SI), smallest first: an input is drawn in
+# the first unit in which its range (or, not knowing the range, its values) stays below
+# UNIT_LIMIT in magnitude, else in the last. The Miniglider's m0 of +-28 g and r_p1 of +-56 mm
+# stay in g and mm, as does Seawing's r_p1 of +-50 mm; Seawing's m0 of +-0.5 kg goes to kg,
+# ROGUE's r_p1 of +-10 cm to cm.
+INPUT_UNITS = {
+    "rp1": (("mm", 1e3), ("cm", 1e2)),
+    "m0": (("g", 1e3), ("kg", 1.0)),
+    "delta": (("deg", 180.0 / np.pi),),
+    "gamma": (("deg", 180.0 / np.pi),),
+}
+UNIT_LIMIT = 100.0
 
 # Controller directory name -> (short name for crowded axes, the paper's name, colour).
 CONTROLLERS = {
@@ -76,6 +103,113 @@ def read_log(path, required=LOG_COLUMNS):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
+def find_run_record(path, levels=3):
+    """The run.json of the command that wrote `path` (a log or an output directory): the first
+    one in the log's directory (or the directory itself) or in up to `levels` directories above
+    it (a study's DIR/<trajectory>/<controller>/, an experiment's .../trial_<k>/, a benchmark's
+    DIR/worst/<case>/<controller>/). {} if there is none or it cannot be read."""
+    d = os.path.abspath(path)
+    if not os.path.isdir(d):
+        d = os.path.dirname(d)
+    for _ in range(levels + 1):
+        candidate = os.path.join(d, "run.json")
+        if os.path.isfile(candidate):
+            try:
+                with open(candidate) as f:
+                    record = json.load(f)
+                return record if isinstance(record, dict) else {}
+            except (OSError, ValueError):
+                return {}
+        parent = os.path.dirname(d)
+        if parent == d:
+            break
+        d = parent
+    return {}
+
+
+def record_actuators(record):
+    """{input column: (min, max)} in SI units from a run.json's `actuators` (each input of the
+    run's vehicle with its range), {} if it records none."""
+    out = {}
+    for name, entry in (record.get("actuators") or {}).items():
+        try:
+            lo, hi = float(entry["min"]), float(entry["max"])
+        except (KeyError, TypeError, ValueError):
+            continue
+        if np.isfinite(lo) and np.isfinite(hi) and lo < hi:
+            out[name] = (lo, hi)
+    return out
+
+
+def record_tank(record):
+    """((x_min, x_max), (y_min, y_max), (z_min, z_max)) of the water of an experiment's tank from
+    a run.json's `tank` (origin at the centre of the surface, z down), or None if it has none."""
+    tank = record.get("tank")
+    try:
+        length, width, depth = float(tank["length"]), float(tank["width"]), float(tank["depth"])
+    except (KeyError, TypeError, ValueError):
+        return None
+    return ((-length / 2, length / 2), (-width / 2, width / 2), (0.0, depth))
+
+
+def run_actuators(path):
+    """The actuator ranges (record_actuators) the run.json of `path` records (find_run_record)."""
+    return record_actuators(find_run_record(path))
+
+
+def input_columns(logs):
+    """The inputs every log of `logs` (a log dict or a sequence of them) holds achieved and
+    commanded, in the order the figures draw them (INPUT_TITLES)."""
+    if isinstance(logs, dict):
+        logs = [logs]
+    return [c for c in INPUT_TITLES if all(c in log and c + "_cmd" in log for log in logs)]
+
+
+def input_unit(column, limits=None, values=None):
+    """(unit, factor from SI) in which to draw an input (INPUT_UNITS): chosen from its actuator
+    range (min, max) [SI] when known, else from the largest finite magnitude of `values`."""
+    units = INPUT_UNITS[column]
+    if limits is not None:
+        magnitude = max(abs(limits[0]), abs(limits[1]))
+    else:
+        v = np.abs(np.asarray(values if values is not None else [], dtype=float))
+        v = v[np.isfinite(v)]
+        magnitude = float(v.max()) if v.size else 0.0
+    for unit, factor in units:
+        if magnitude * factor < UNIT_LIMIT:
+            return unit, factor
+    return units[-1]
+
+
+def input_panels(logs, actuators, first_letter):
+    """The input panels of a figure of `logs` (a log dict or a sequence of them), one per input
+    they hold (input_columns), lettered from `first_letter`: (column, title, unit, factor from
+    SI, actuator range in plot units or None). `actuators` maps a column to its range [SI]
+    (record_actuators); an input without one gets its unit from the achieved values."""
+    if isinstance(logs, dict):
+        logs = [logs]
+    columns = input_columns(logs)
+    if actuators and set(actuators) != set(columns):
+        actuators = {}  # the record of a run of another vehicle: its ranges are not these inputs'
+    panels = []
+    for k, col in enumerate(columns):
+        limits = actuators.get(col) if actuators else None
+        values = np.concatenate([np.asarray(log[col], dtype=float) for log in logs]) if limits is None else None
+        unit, factor = input_unit(col, limits, values)
+        scaled = None if limits is None else (limits[0] * factor, limits[1] * factor)
+        panels.append((col, "(%s) %s" % (chr(ord(first_letter) + k), INPUT_TITLES[col]), unit, factor, scaled))
+    return panels
+
+
+def warn_unknown_limits(panels, what):
+    """For --show-limits: says on stderr which inputs of `what` (input_panels()) have no
+    recorded range to draw."""
+    unknown = [p[0] for p in panels if p[4] is None]
+    if unknown:
+        print("plot: %s: no run.json records the range of %s; --show-limits draws none" % (what, ", ".join(unknown)),
+              file=sys.stderr)
+
+
 def controller_style(name, index=0):
     """(legend label, colour) for a controller directory name: the paper's name for its three
     controllers and the recommended design, the preset name (underscores as spaces) for any other."""
@@ -104,8 +238,7 @@ def ordered_controllers(names):
 # Extra columns of an experiment-study trial log (after LOG_COLUMNS): the estimate (same
 # 12 state names with _hat), the sensor samples of the cycle (NaN when none arrived), the
 # estimator's health and the water current (inertial, m/s).
-STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "w1", "w2", "w3")
-EXPERIMENT_COLUMNS = tuple(LOG_COLUMNS) + tuple(n + "_hat" for n in STATE_NAMES) + (
+EXPERIMENT_COLUMNS = LOG_COLUMNS + tuple(n + "_hat" for n in STATE_NAMES) + (
     "imu_phi", "imu_theta", "imu_psi", "depth_meas", "tag_count", "tag_x", "tag_y", "tag_z", "tag_psi",
     "dead_reckoning", "time_since_tag", "current_x", "current_y", "current_z")
 

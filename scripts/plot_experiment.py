@@ -10,9 +10,11 @@ An experiment study directory (`glidetrack study config/studies/paper_experiment
 
 For each trajectory this writes
   DIR/<trajectory>.png           (Figs. 8/9) for one trial of every controller:
-      (a)     the 3-D path against the reference, depth down, inside the tank outline,
+      (a)     the 3-D path against the reference, depth down, inside the outline of the
+              study's tank,
       (b)-(e) e_rho, e_z, e_theta and xi against time,
-      (f)-(h) r_p1, m0 and delta, commanded (dashed) against achieved (solid),
+      (f)-(h) r_p1, m0 and the steering input (the tail angle delta, or the roll gamma of
+              the movable mass), commanded (dashed) against achieved (solid),
       (i)     mean over trials of the RMS of e_z, e_rho, e_theta and xi per controller with
               standard-deviation whiskers (rms.json) and the RMS of each trial (dots, from
               the logs);
@@ -20,7 +22,9 @@ For each trajectory this writes
       the observer's body velocity rotated to the inertial frame, R(phi^, theta^, psi^) v^_B,
       against the true ground velocity R(phi, theta, psi) v_B + current, x, y and z
       components, with the dead-reckoning intervals (no recent AprilTag fix) shaded.
-Angles are plotted in degrees, r_p1 in mm, m0 in g, velocities in cm/s; logs are SI, rad.
+Angles are plotted in degrees, r_p1 in mm (cm beyond 10 cm), m0 in g (kg beyond 100 g),
+velocities in cm/s; logs are SI, rad. The tank and the actuator ranges (which set the inputs'
+axes and units) are those the study's run.json records.
 
     scripts/plot_experiment.py DIR [--trajectories eq21,eq22] [--trial K] [--format png|pdf|svg] [--out DIR]
 
@@ -42,16 +46,12 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_common import (EXPERIMENT_COLUMNS, RAD_TO_DEG, LogError,  # noqa: E402
-                         body_to_inertial, controller_short, controller_style, draw_paths_3d, np, ordered_controllers, plt,
-                         read_log, reference_name, rms,
-                         shade_spans)
-from plot_study import ERROR_PANELS, INPUT_PANELS, draw_input_panel  # noqa: E402
+                         body_to_inertial, controller_short, controller_style, draw_paths_3d, find_run_record,
+                         input_panels, np, ordered_controllers, plt, read_log, record_actuators, record_tank,
+                         reference_name, rms, shade_spans)
+from plot_study import ERROR_PANELS, draw_input_panel  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
-
-# The test tank of Sec. 5.1 (config/tanks/paper_tank.yaml): |x| <= 2.3, |y| <= 1.55,
-# 0 <= z <= 1.2 m, origin at the centre of the water surface, z down.
-TANK = ((-2.3, 2.3), (-1.55, 1.55), (0.0, 1.2))
 
 # (rms.json key, log column, bar-panel title, unit, scale from SI to plot units), in the
 # order of the paper's panel (i).
@@ -124,9 +124,9 @@ def _stat_from_trials(values):
     return float(np.mean(v)), float(np.std(v, ddof=1)) if v.size > 1 else 0.0
 
 
-def _tank_edges(ax):
-    """Light outline of the tank's water volume."""
-    (x0, x1), (y0, y1), (z0, z1) = TANK
+def _tank_edges(ax, tank):
+    """Light outline of the tank's water volume ((x0, x1), (y0, y1), (z0, z1)), record_tank()."""
+    (x0, x1), (y0, y1), (z0, z1) = tank
     style = dict(color="0.55", linewidth=0.7, alpha=0.6)
     for z in (z0, z1):
         ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], [z, z, z, z, z], **style)
@@ -134,12 +134,16 @@ def _tank_edges(ax):
         ax.plot([x, x], [y, y], [z0, z1], **style)
 
 
-def _set_3d_box(ax, xs, ys, zs, min_depth_share=0.4):
-    """Limits over the tank and every path, depth down; x and y at equal scale, depth
+def _set_3d_box(ax, xs, ys, zs, tank=None, min_depth_share=0.4):
+    """Limits over the tank (if known) and every path, depth down; x and y at equal scale, depth
     stretched so its box side is at least min_depth_share of the longest. Returns the
     depth exaggeration factor (1 if none)."""
-    lo = np.array([min(TANK[i][0], float(np.min(v))) for i, v in enumerate((xs, ys, zs))])
-    hi = np.array([max(TANK[i][1], float(np.max(v))) for i, v in enumerate((xs, ys, zs))])
+    lo = np.array([float(np.min(v)) for v in (xs, ys, zs)])
+    hi = np.array([float(np.max(v)) for v in (xs, ys, zs)])
+    if tank is not None:
+        lo = np.minimum(lo, [b[0] for b in tank])
+        hi = np.maximum(hi, [b[1] for b in tank])
+    hi = np.maximum(hi, lo + 1e-6)  # a path along one axis only
     pad = 0.03 * (hi - lo)
     lo, hi = lo - pad, hi + pad
     spans = hi - lo
@@ -223,42 +227,60 @@ def _fmt(v):
     return "%.2g" % v if abs(v) < 0.01 else "%.3f" % v
 
 
-def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial_dots=None):
+def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial_dots=None, record=None):
     """Draws the Fig. 8/9-style figure of one trajectory.
 
     runs: controller -> log path or log dict of the trial shown in (a)-(h).
     stats: controller -> {"e_z": {"mean", "std"}, ...} (one trajectory of rms.json) for (i);
            a controller missing here gets its statistics from trial_dots, if given.
     trial_dots: optional controller -> {log column: per-trial RMS array}, drawn as dots in (i).
+    record: the study's run.json (find_run_record), for its tank and actuator ranges; by
+           default that of the first log path, none for log dicts.
     Returns out_path.
     """
+    fig = figure_experiment_trajectory(runs, stats, title=title, trial=trial, trial_dots=trial_dots, record=record)
+    fig.savefig(out_path)
+    plt.close(fig)
+    return out_path
+
+
+def figure_experiment_trajectory(runs, stats, title=None, trial=0, trial_dots=None, record=None):
+    """The figure of plot_experiment_trajectory(), not yet written; the caller closes it."""
     logs = {n: (read_log(r) if isinstance(r, str) else r) for n, r in runs.items()}
     if not logs:
-        raise LogError("no logs to plot for %s" % out_path)
+        raise LogError("no logs to plot")
     names = ordered_controllers(list(logs))
     stats = stats or {}
     trial_dots = trial_dots or {}
+    if record is None:
+        paths = [r for r in runs.values() if isinstance(r, str)]
+        record = find_run_record(paths[0]) if paths else {}
+    tank = record_tank(record)
+    panels = input_panels([logs[n] for n in names], record_actuators(record), "f")
 
     fig = plt.figure(figsize=(14, 10), dpi=120)
     gs = fig.add_gridspec(3, 4, height_ratios=(1, 1, 1.05))
     ax3d = fig.add_subplot(gs[0:2, 0:2], projection="3d")
     err_axes = [fig.add_subplot(gs[r, c]) for r, c in ((0, 2), (0, 3), (1, 2), (1, 3))]
     bottom = gs[2, :].subgridspec(1, 2, width_ratios=(3, 2.1), wspace=0.2)
-    in_axes = [fig.add_subplot(s) for s in bottom[0, 0].subgridspec(1, 3, wspace=0.38)]
+    in_axes = [fig.add_subplot(s) for s in bottom[0, 0].subgridspec(1, len(panels), wspace=0.38)]
     stat_gs = bottom[0, 1].subgridspec(1, 4, wspace=0.55)
     stat_axes = [fig.add_subplot(s) for s in stat_gs]
     for ax in err_axes[1:] + in_axes:
         ax.sharex(err_axes[0])
 
     # (a) 3-D paths against the reference, inside the tank.
-    _tank_edges(ax3d)
+    if tank is not None:
+        _tank_edges(ax3d, tank)
     handles, all_x, all_y, all_z = draw_paths_3d(ax3d, logs, names, linewidth=1.3)
-    stretch = _set_3d_box(ax3d, all_x, all_y, all_z)
+    stretch = _set_3d_box(ax3d, all_x, all_y, all_z, tank)
     ax3d.set_xlabel("x [m]", labelpad=8)
     ax3d.set_ylabel("y [m]", labelpad=8)
     ax3d.set_zlabel("z, depth [m]", labelpad=4)
-    ax3d.set_title("(a) path of trial %d (o: start; grey: tank%s)" % (
-        trial, "; depth stretched %.1fx" % stretch if stretch > 1.05 else ""))
+    notes = ["o: start"] + (["grey: tank"] if tank is not None else [])
+    if stretch > 1.05:
+        notes.append("depth stretched %.1fx" % stretch)
+    ax3d.set_title("(a) path of trial %d (%s)" % (trial, "; ".join(notes)))
     ax3d.view_init(elev=28, azim=-60)
 
     # (b)-(e) tracking errors of the true state.
@@ -275,7 +297,7 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
         ax.set_xlabel("t [s]")
 
     # (f)-(h) inputs, commanded dashed and achieved solid.
-    for ax, spec in zip(in_axes, INPUT_PANELS):
+    for ax, spec in zip(in_axes, panels):
         draw_input_panel(ax, logs, names, spec, compact=True)
 
     # (i) statistics over trials.
@@ -309,8 +331,9 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
     if n_trials:
         label += "\ntrials completed: " + ", ".join(n_trials)
 
-    handles.append(Line2D([], [], color="grey", linestyle="--", linewidth=1.0, label="commanded (f-h)"))
-    handles.append(Line2D([], [], color="grey", linewidth=1.3, label="achieved (f-h)"))
+    letters = "(f-%s)" % chr(ord("f") + len(panels) - 1)
+    handles.append(Line2D([], [], color="grey", linestyle="--", linewidth=1.0, label="commanded " + letters))
+    handles.append(Line2D([], [], color="grey", linewidth=1.3, label="achieved " + letters))
     top = 0.985
     if title:
         fig.suptitle(title, y=0.995, fontsize=13, fontweight="bold")
@@ -321,9 +344,7 @@ def plot_experiment_trajectory(runs, stats, out_path, title=None, trial=0, trial
     # The title of (i) spans its four bar charts; placed once the layout is final.
     pos = [a.get_position() for a in stat_axes]
     fig.text(0.5 * (pos[0].x0 + pos[-1].x1), pos[0].y1 + 0.03, label, ha="center", va="bottom", fontsize=9)
-    fig.savefig(out_path)
-    plt.close(fig)
-    return out_path
+    return fig
 
 
 def plot_velocity(log, out_path, title=None):
@@ -419,6 +440,7 @@ def main(argv=None):
         print("plot_experiment: %s has no rms.json; panel (i) uses the statistics of the logs" % args.study_dir,
               file=sys.stderr)
 
+    record = find_run_record(args.study_dir, levels=0)
     for traj in wanted:
         ctrls = found[traj]
         runs = {c: trials[args.trial] for c, trials in ctrls.items() if args.trial in trials}
@@ -436,7 +458,7 @@ def main(argv=None):
             out = plot_experiment_trajectory(logs, stats, os.path.join(out_dir, traj + "." + args.format),
                                              title="%s: trial %d, statistics over all trials" % (
                                                  reference_name(traj), args.trial),
-                                             trial=args.trial, trial_dots=dots)
+                                             trial=args.trial, trial_dots=dots, record=record)
             print(out)
             vel_ctrl = "proposed" if "proposed" in logs else ordered_controllers(list(logs))[0]
             out = plot_velocity(logs[vel_ctrl], os.path.join(out_dir, traj + "_velocity." + args.format),

@@ -3,43 +3,58 @@
 """Figure of an open-loop run: `glidetrack simulate` (DIR/log.csv) or the plant of
 `glidetrack sim-robot` (DIR/plant.csv), any log with the base columns
 
-    t, x, y, z, phi, theta, psi, v1, v2, v3, w1, w2, w3, m0, rp1, delta, m0_cmd, rp1_cmd, delta_cmd
+    t, x, y, z, phi, theta, psi, v1, v2, v3, w1, w2, w3, m0, rp1, [delta | gamma,] m0_cmd, rp1_cmd, ...
+
+(the steering input of the vehicle, if it has one, achieved and commanded: the tail angle
+delta, or the roll gamma of the movable mass of a glider that turns by rolling it).
 
 Panels: (a) the 3-D path, depth down; (b) depth z and the horizontal distance travelled;
 (c) roll phi and pitch theta; (d) heading psi, unwrapped; (e) speed V with the angle of
 attack alpha and the sideslip beta; (f) the body rates w1..w3; (g)-(i) the inputs r_p1, m0
-and delta, commanded (dashed) against achieved (solid). Angles and rates are plotted in
-degrees, r_p1 in mm, m0 in g and V in cm/s; the log is SI with angles in radians.
+and the steering input, commanded (dashed) against achieved (solid). Angles and rates are
+plotted in degrees, r_p1 in mm (cm beyond 10 cm), m0 in g (kg beyond 100 g) and V in cm/s;
+the log is SI with angles in radians. The units follow the actuator ranges the run.json
+beside the log records, which --show-limits draws (grey dotted).
 
-    scripts/plot_simulate.py LOG.csv [--out FIGURE.png]
+    scripts/plot_simulate.py LOG.csv [--out FIGURE.png] [--show-limits]
 
 for example, after `glidetrack simulate straight_glide --out out/straight_glide`:
 
     /usr/bin/python3 scripts/plot_simulate.py out/straight_glide/log.csv --out out/straight_glide.pdf
 
-From Python, plot_simulate(log, out_path) draws one figure.
+From Python, plot_simulate(log, out_path) draws one figure (figure_simulate(log) returns it).
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import KG_TO_G, M_TO_MM, RAD_TO_DEG, LogError, np, plt, read_log  # noqa: E402
-
-BASE_COLUMNS = ("t,x,y,z,phi,theta,psi,v1,v2,v3,w1,w2,w3,m0,rp1,delta,m0_cmd,rp1_cmd,delta_cmd").split(",")
-
-INPUTS = (("rp1", r"(g) movable mass $r_{p1}$", "mm", M_TO_MM),
-          ("m0", r"(h) net buoyancy $m_0$", "g", KG_TO_G),
-          ("delta", r"(i) tail angle $\delta$", "deg", RAD_TO_DEG))
+from plot_common import (BASE_COLUMNS, RAD_TO_DEG, LogError, input_panels, np, plt, read_log,  # noqa: E402
+                         run_actuators, warn_unknown_limits)
 
 
 def _unwrap(angle):
     return np.unwrap(angle) if angle.size else angle
 
 
-def plot_simulate(log, out_path, title=None):
-    """Draws the figure of one open-loop run. log: a path or a dict of columns (read_log)."""
+def plot_simulate(log, out_path, title=None, show_limits=False, actuators=None):
+    """Draws the figure of one open-loop run. log: a path or a dict of columns (read_log).
+    actuators: input column -> actuator range [SI] (plot_common.record_actuators); by default
+    those the run.json beside a log path records, none for a log dict."""
+    fig = figure_simulate(log, title=title, show_limits=show_limits, actuators=actuators)
+    fig.savefig(out_path)
+    plt.close(fig)
+    return out_path
+
+
+def figure_simulate(log, title=None, show_limits=False, actuators=None):
+    """The figure of plot_simulate(), not yet written; the caller closes it."""
     d = read_log(log, required=BASE_COLUMNS) if isinstance(log, str) else log
+    if actuators is None:
+        actuators = run_actuators(log) if isinstance(log, str) else {}
+    panels = input_panels(d, actuators, "g")
+    if show_limits:
+        warn_unknown_limits(panels, log if isinstance(log, str) else "figure")
     t = d["t"]
     fig = plt.figure(figsize=(14, 10), dpi=120)
     gs = fig.add_gridspec(3, 4)
@@ -59,8 +74,11 @@ def plot_simulate(log, out_path, title=None):
     ax3d.set_zlabel("z, depth [m]", labelpad=8)
     ax3d.set_title("(a) path (o: start)")
 
-    axes = [fig.add_subplot(gs[r, c]) for r, c in ((0, 2), (0, 3), (1, 2), (1, 3), (2, 0))]
-    in_axes = [fig.add_subplot(gs[2, c]) for c in (1, 2, 3)]
+    # The body rates take the bottom row's first cell, the inputs the rest; with fewer than
+    # three inputs (a vehicle without a steering actuator) the body rates widen to the left.
+    rates_cell = gs[2, 0:4 - len(panels)] if len(panels) < 3 else gs[2, 0]
+    axes = [fig.add_subplot(gs[r, c]) for r, c in ((0, 2), (0, 3), (1, 2), (1, 3))] + [fig.add_subplot(rates_cell)]
+    in_axes = [fig.add_subplot(gs[2, c]) for c in range(4 - len(panels), 4)]
     for ax in axes[1:] + in_axes:
         ax.sharex(axes[0])
 
@@ -105,10 +123,13 @@ def plot_simulate(log, out_path, title=None):
     ax.set_xlabel("t [s]")
     ax.legend(fontsize=8, loc="best")
 
-    for ax, (c, panel, unit, scale) in zip(in_axes, INPUTS):
+    for ax, (c, panel, unit, scale, limits) in zip(in_axes, panels):
         # achieved first, the command dashed on top, so both show where they coincide
         ax.plot(t, d[c] * scale, color="tab:blue", linewidth=2.0, label="achieved")
         ax.plot(t, d[c + "_cmd"] * scale, color="tab:red", linestyle="--", linewidth=1.2, label="commanded")
+        if show_limits and limits is not None:
+            for bound in limits:
+                ax.axhline(bound, color="grey", linewidth=0.8, linestyle=":")
         ax.set_title(panel)
         ax.set_ylabel(unit)
         ax.set_xlabel("t [s]")
@@ -122,9 +143,7 @@ def plot_simulate(log, out_path, title=None):
         fig.suptitle(title, y=0.995, fontsize=13, fontweight="bold")
         top = 0.96
     fig.tight_layout(rect=(0, 0, 1, top))
-    fig.savefig(out_path)
-    plt.close(fig)
-    return out_path
+    return fig
 
 
 def main(argv=None):
@@ -132,10 +151,13 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("log", help="a log with the base columns (simulate's log.csv, sim-robot's plant.csv)")
     parser.add_argument("--out", help="figure file (default: the log's name with .png)")
+    parser.add_argument("--show-limits", action="store_true",
+                        help="draw the actuator ranges the run.json beside the log records")
     args = parser.parse_args(argv)
     out = args.out or os.path.splitext(args.log)[0] + ".png"
     try:
-        print(plot_simulate(args.log, out, title=os.path.basename(os.path.dirname(os.path.abspath(args.log)))))
+        print(plot_simulate(args.log, out, title=os.path.basename(os.path.dirname(os.path.abspath(args.log))),
+                            show_limits=args.show_limits))
     except LogError as e:
         print("plot_simulate: %s" % e, file=sys.stderr)
         return 1

@@ -32,6 +32,7 @@ constexpr const char* kExamples = R"(Examples, after the README's runs:
   glidetrack plot out/paper_simulation/sawtooth/pid/log.csv   # one run of the study
   glidetrack plot out/paper_experiment --trial 1              # Figs. 8, 9, 11
   glidetrack plot out/straight_glide                          # a simulate run
+  glidetrack plot out/seawing_spiral --show-limits            # Seawing, with its actuator ranges
   glidetrack plot out/identify --out out/figures
   glidetrack plot out/bench_test --format pdf                 # a tracking benchmark
 Figures go next to what they plot (or into --out); each file written is printed.)";
@@ -61,7 +62,7 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("--controllers", opt->controllers,
                   "simulation studies: controllers to overlay, or 'all' (default: proposed,baseline,pid)");
   cmd->add_option("--trial", opt->trial, "experiment studies: the trial drawn")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--show-limits", opt->show_limits, "draw the Sec. 4.1 actuator ranges on the inputs");
+  cmd->add_flag("--show-limits", opt->show_limits, "draw the actuator ranges the run.json records on the inputs");
   add_quiet_flag(cmd, opt->quiet)->description("do not list the figures written (errors still on stderr)");
   cmd->footer(kExamples);
   return [opt] { return run_plot(*opt); };

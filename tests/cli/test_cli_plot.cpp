@@ -24,8 +24,8 @@ std::string with_paths(std::string text) {
 }
 
 // The runs the examples refer to (out/paper_simulation, out/paper_experiment,
-// out/straight_glide, out/identify), made once, short, in one directory with scripts/
-// linked to the sources so that `scripts/plot_study.py ...` examples run as written.
+// out/straight_glide, out/seawing_spiral, out/identify), made once, short, in one directory
+// with scripts/ linked to the sources so that `scripts/plot_study.py ...` examples run as written.
 class PlotFixture : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -47,6 +47,7 @@ class PlotFixture : public ::testing::Test {
          {std::vector<std::string>{"study", dir_->file("sim.yaml"), "--out", "out/paper_simulation", "--no-plots"},
           std::vector<std::string>{"study", dir_->file("exp.yaml"), "--out", "out/paper_experiment", "--no-plots"},
           std::vector<std::string>{"simulate", "straight_glide", "--out", "out/straight_glide"},
+          std::vector<std::string>{"simulate", "seawing_spiral", "--out", "out/seawing_spiral"},
           std::vector<std::string>{"benchmark", dir_->file("bench.yaml"), "--out", "out/bench_test", "--no-plots",
                                    "--quiet"},
           std::vector<std::string>{"identify", kSource + "/tests/data/identification/quick_synthetic.yaml", "--out",
@@ -131,6 +132,7 @@ TEST_F(PlotFixture, EveryKindOfOutputIsPlotted) {
        {"out/paper_experiment/eq21.png", "out/paper_experiment/eq21_velocity.png", "out/paper_experiment/eq22.png"}},
       {"out/identify", {"out/identify/convergence.png", "out/identify/overlay_glide.png", "out/identify/overlay_spiral.png"}},
       {"out/straight_glide", {"out/straight_glide/log.png"}},
+      {"out/seawing_spiral", {"out/seawing_spiral/log.png"}},  // no tail: the roll of the movable mass
       {"out/bench_test", {"out/bench_test/ratio_cdf.png", "out/bench_test/worst_cases.png"}},
       {"out/paper_simulation/linear/pid/log.csv", {"out/paper_simulation/linear/pid/log.png"}},
       {"out/paper_experiment/eq22/baseline/trial_1/log.csv",
