@@ -3,7 +3,9 @@
 has (a tail, or the roll of a movable mass, or neither), in units that suit its actuators, with
 the ranges its run recorded in run.json."""
 import json
+import os
 import pathlib
+import stat
 import subprocess
 import sys
 
@@ -15,6 +17,7 @@ sys.path.insert(0, str(SCRIPTS))
 
 import plot_common  # noqa: E402
 import plot_simulate  # noqa: E402
+import plot_study  # noqa: E402
 
 DEG = 180.0 / np.pi
 
@@ -125,3 +128,48 @@ def test_units_follow_the_actuator_range():
     assert unit("m0", None, [0.0, 0.3]) == ("kg", 1.0)
     assert unit("m0", None, [0.0, 0.02]) == ("g", 1e3)
 
+
+def test_a_seawing_study_draws_its_commands_within_seawings_ranges(cli, source_dir, tmp_path):
+    # Given Seawing's study, shortened, run with a Python that keeps the run.json its figure
+    # script finds
+    study = (source_dir / "config" / "studies" / "seawing_simulation.yaml").read_text()
+    study = study.replace("duration: 1000.0", "duration: 300.0").replace("../", str(source_dir / "config") + "/")
+    (tmp_path / "seawing.yaml").write_text(study)
+    python = tmp_path / "python"
+    python.write_text('#!/bin/sh\ncp "$2/run.json" "$2/seen_by_the_figures.json"\nexec /usr/bin/python3 "$@"\n')
+    python.chmod(python.stat().st_mode | stat.S_IXUSR)
+    out = tmp_path / "out"
+    r = subprocess.run([cli, "study", str(tmp_path / "seawing.yaml"), "--out", str(out), "--quiet", "--threads", "2"],
+                       capture_output=True, text=True, env=dict(os.environ, GLIDETRACK_PYTHON=str(python)))
+    assert r.returncode == 0, r.stderr
+    # Then the figure script read Seawing's actuators, and the final record says the figures were written
+    seen = json.loads((out / "seen_by_the_figures.json").read_text())
+    assert (seen["actuators"]["m0"]["min"], seen["actuators"]["m0"]["max"]) == (-0.5, 0.5)
+    assert list(seen["actuators"]) == ["m0", "rp1", "gamma"] and seen["plots"] == "drawing"
+    assert json.loads((out / "run.json").read_text())["plots"] == "written"
+    for traj in ("dive", "yoyo", "helix"):
+        assert (out / (traj + ".png")).stat().st_size > 20000
+
+    # and each input is drawn in its unit, its range dotted, its axis within a tenth of the range beyond it
+    runs = plot_study.find_trajectories(str(out))["helix"]
+    assert sorted(runs) == ["baseline", "pid", "proposed", "recommended"]
+    fig = plot_study.figure_trajectory(runs, show_limits=True)
+    try:
+        rp1, m0, gamma = input_axes(fig, "fgh")
+        assert gamma.get_title() == r"(h) roll of the movable mass $\gamma$"
+        assert [ax.get_ylabel() for ax in (rp1, m0, gamma)] == ["mm", "kg", "deg"]
+        for ax, (lo, hi) in ((rp1, (-50.0, 50.0)), (m0, (-0.5, 0.5)), (gamma, (-90.0, 90.0))):
+            assert dotted_levels(ax) == pytest.approx([lo, hi])
+            y0, y1 = ax.get_ylim()
+            span = hi - lo
+            assert lo - 0.11 * span <= y0 <= lo and hi <= y1 <= hi + 0.11 * span
+    finally:
+        plot_common.plt.close(fig)
+    # and a run.json of another vehicle's run, with other inputs, is not taken for this one's
+    fig = plot_study.figure_trajectory(runs, show_limits=True,
+                                       actuators={"m0": (-0.0279, 0.0225), "rp1": (-0.0555, 0.0445),
+                                                  "delta": (-1.92, 1.92)})
+    try:
+        assert [dotted_levels(ax) for ax in input_axes(fig, "fgh")] == [[], [], []]
+    finally:
+        plot_common.plt.close(fig)

@@ -27,6 +27,7 @@ TEST(StudyFile, EveryShippedStudyIsReadAsTheKindItNames) {
   const std::pair<const char*, const char*> files[] = {{"paper_simulation", "simulation"},
                                                        {"robustness_hydrodynamics", "simulation"},
                                                        {"yaw_gain_sweep", "simulation"},
+                                                       {"seawing_simulation", "simulation"},
                                                        {"paper_experiment", "experiment"},
                                                        {"experiment_error_budget", "error_budget"}};
   std::size_t n = 0;
