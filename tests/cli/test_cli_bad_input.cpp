@@ -199,8 +199,9 @@ TEST(CliBadInput, AVehicleWithoutTheActuatorItsControllersSteerWithIsRefused) {
   // When it is run, then it is refused before any case runs, at the first preset, with its line
   const CliResult r = run_cli({"benchmark", dir.file("bench.yaml"), "--out", dir.file("out"), "--quiet"}, dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(kSource + "/config/controllers/seawing.yaml:8: controllers.proposed: expected a vehicle with a "
-                       "tail or a rolling mass"),
+  const std::string presets = kSource + "/config/controllers/seawing.yaml";
+  EXPECT_NE(r.err.find(presets + ":" + std::to_string(line_of(read_text(presets), "  proposed:")) +
+                       ": controllers.proposed: expected a vehicle with a tail or a rolling mass"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/summary.md")));

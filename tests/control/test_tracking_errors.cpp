@@ -80,3 +80,18 @@ TEST(TrackingErrors, XiFollowsEq8) {
   s.c = 0.0;
   EXPECT_DOUBLE_EQ(tracking_errors(0.0, 0.0, 0.0, theta, 0.3, 2.0, 1.0, 0.0, theta_d, s).xi, theta_d - theta);
 }
+
+TEST(TrackingErrors, XiLengthScalesThePlanarTermOfEq8) {
+  // Given a planar error of 10 m and one of 1 m in the same direction, heading the same way
+  ErrorSettings paper, ocean;
+  ocean.xi_length = 10.0;
+  const double theta = -0.6, theta_d = -0.7, psi = 0.3;
+  const TrackingErrors far = tracking_errors(0.0, 0.0, 0.0, theta, psi, 8.0, 6.0, 0.0, theta_d, ocean);
+  const TrackingErrors near = tracking_errors(0.0, 0.0, 0.0, theta, psi, 0.8, 0.6, 0.0, theta_d, paper);
+  // then xi with xi_length 10 m at 10 m is the paper's xi (xi_length 1 m) at 1 m
+  EXPECT_NEAR(far.e_rho, 10.0, 1e-12);
+  EXPECT_NEAR(far.xi, near.xi, 1e-12);
+  EXPECT_NEAR(far.xi, (theta_d - theta) - paper.c * std::tanh(theta) * std::tanh(std::cos(far.e_psi)), 1e-12);
+  // and the paper's default is 1 m, so Eq. (8) is unchanged for the Miniglider
+  EXPECT_EQ(paper.xi_length, 1.0);
+}

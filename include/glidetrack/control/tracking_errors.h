@@ -23,6 +23,9 @@ struct ErrorSettings {
   double c = kPi / 9.0;  ///< weight of the planar error in xi (Eq. 8) [rad]
   double eps0 = 0.05;    ///< e_rho below which e_psi is regularised (Sec. 4.1) [m]
   double l = 0.15;       ///< lateral offset of the two auxiliary points (Sec. 4.1) [m]
+  /// Length over which the planar error's weight in xi saturates [m]: Eq. (8) takes
+  /// tanh(e_rho cos(e_psi)), i.e. 1 m, the Miniglider's scale.
+  double xi_length = 1.0;
   bool regularise = true;
 };
 
@@ -37,6 +40,13 @@ struct ParamSchema<ErrorSettings> {
     v.field(number("eps0", &E::eps0, "m", positive(), "Sec. 4.1: e_rho below which e_psi is regularised"));
     v.field(number("l", &E::l, "m", positive(),
                    "Sec. 4.1: lateral offset of the two auxiliary points that regularise e_psi; above eps0"));
+    // Eq. (8) weighs tanh(e_rho cos(e_psi)) with e_rho in metres: the pitch target switches
+    // by 2 c tanh(theta) as the along-track error crosses about a metre. An ocean glider,
+    // twenty times larger, needs that switch spread over its own scale.
+    v.field(number("xi_length", &E::xi_length, "m", positive(),
+                   "Eq. (8) with tanh(e_rho cos(e_psi) / xi_length): the along-track error over which "
+                   "xi's planar term saturates; 1 m is the paper's")
+                .optional());
     v.not_a_parameter(not_a_parameter("c", &E::c, "the backstepping preset's key `c` (Eq. 8)"));
     v.not_a_parameter(not_a_parameter("regularise", &E::regularise, "always on in a run; tests turn it off"));
     // For e_rho < l the two auxiliary directions stay on either side of psi (Sec. 4.1).
@@ -86,7 +96,7 @@ TrackingErrorsT<T> tracking_errors(const T& x, const T& y, const T& z, const T& 
   } else {
     e.e_psi = wrap_angle_t(e.eta - psi);
   }
-  e.xi = e.e_theta - s.c * tanh(theta) * tanh(e.e_rho * cos(e.e_psi));
+  e.xi = e.e_theta - s.c * tanh(theta) * tanh(e.e_rho * cos(e.e_psi) / s.xi_length);
   return e;
 }
 
