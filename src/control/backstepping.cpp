@@ -4,7 +4,6 @@
 #include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
-#include "glidetrack/util/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,17 +45,7 @@ BacksteppingController::BacksteppingController(const GliderModel& model, Backste
   validate(config_);
   gamma_min_ = shallowest_glide_angle(model_.params().hydro, kGlideAlphaMax);
   turn_ = turn_actuator(config_.limits);
-  if (turn_ == TurnActuator::kRollingMass) {
-    // The steady yaw rate per rad of roll and per m/s of the model's steady glides at -30 and
-    // +30 deg (0.3 m/s; the gain scales with the speed).
-    for (int i = 0; i < 2; ++i) {
-      const SteadyGlideResult g = inverse_steady_glide(model_, (i == 0 ? -30.0 : 30.0) * kRadPerDeg, 0.3);
-      if (!g) throw std::invalid_argument("backstepping: no steady glide at 30 deg to scale the rolling mass by: " + g.reason);
-      roll_gain_[i] = lateral_response(model_, g.glide->state(), g.glide->input(), turn_).psi_rate_gain / 0.3;
-      if (!(std::abs(roll_gain_[i]) > 0.0))
-        throw std::invalid_argument("backstepping: the rolling mass does not turn the model's steady glide");
-    }
-  }
+  if (turn_ == TurnActuator::kRollingMass) roll_gain_ = roll_turn_gains(model_);
 }
 
 void BacksteppingController::reset() {
@@ -173,7 +162,7 @@ double BacksteppingController::turn_rate_command(const Vector12& x, const Refere
     // the model's steady glide in that sense at this speed, so that it never rolls harder into
     // a turn the glide cannot make.
     const double sink = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1))[2];
-    const double G_glide = (sink >= 0.0 ? roll_gain_[0] : roll_gain_[1]) * x.segment<3>(kV1).norm();
+    const double G_glide = (sink >= 0.0 ? roll_gain_.descending : roll_gain_.climbing) * x.segment<3>(kV1).norm();
     const double floor = 0.25 * std::abs(G_glide);
     G_ = lat.psi_rate_gain * G_glide > 0.0 && std::abs(lat.psi_rate_gain) >= floor ? lat.psi_rate_gain
                                                                                     : std::copysign(floor, G_glide);

@@ -5,6 +5,10 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "glidetrack/model/steady_glide.h"
+#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
@@ -12,6 +16,22 @@ TurnActuator turn_actuator(const ActuatorLimits& limits) {
   if (limits.delta.used) return TurnActuator::kTail;
   if (limits.gamma.used) return TurnActuator::kRollingMass;
   throw std::invalid_argument("the vehicle has neither a tail nor a rolling mass to turn with");
+}
+
+RollTurnGains roll_turn_gains(const GliderModel& model) {
+  constexpr double kSpeed = 0.3;  // [m/s]
+  RollTurnGains out;
+  for (const double xi : {-30.0 * kRadPerDeg, 30.0 * kRadPerDeg}) {
+    const SteadyGlideResult g = inverse_steady_glide(model, xi, kSpeed);
+    if (!g)
+      throw std::invalid_argument("no steady glide at " + std::string(xi < 0 ? "-30" : "+30") +
+                                  " deg to take the rolling mass's turn from: " + g.reason);
+    const double G =
+        lateral_response(model, g.glide->state(), g.glide->input(), TurnActuator::kRollingMass).psi_rate_gain / kSpeed;
+    if (!(std::abs(G) > 0.0)) throw std::invalid_argument("the rolling mass does not turn the model's steady glide");
+    (xi < 0 ? out.descending : out.climbing) = G;
+  }
+  return out;
 }
 
 LateralResponse lateral_response(const GliderModel& model, const Vector12& x, const Input& u, TurnActuator a) {

@@ -6,8 +6,6 @@
 
 #include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
-#include "glidetrack/model/steady_glide.h"
-#include "glidetrack/util/constants.h"
 
 namespace glidetrack {
 
@@ -31,18 +29,8 @@ double pid_update(const PidGains& g, const ChannelLimits& limits, double sign, d
 }
 
 RollTurnSigns roll_turn_signs(const GliderModel& model) {
-  RollTurnSigns s;
-  for (double gamma : {-30.0 * kRadPerDeg, 30.0 * kRadPerDeg}) {
-    const SteadyGlideResult g = inverse_steady_glide(model, gamma, 0.3);
-    if (!g) throw std::invalid_argument("no steady glide at " + std::string(gamma < 0 ? "-30" : "+30") +
-                                        " deg to take the sign of the roll's turn from: " + g.reason);
-    const double G = lateral_response(model, g.glide->state(Eigen::Vector3d::Zero(), 0.0), g.glide->input(),
-                                      TurnActuator::kRollingMass)
-                         .psi_rate_gain;
-    if (!(G != 0.0)) throw std::invalid_argument("the rolling mass has no steady turning response on the steady glide");
-    (gamma < 0 ? s.descending : s.climbing) = G > 0.0 ? 1.0 : -1.0;
-  }
-  return s;
+  const RollTurnGains g = roll_turn_gains(model);
+  return {g.descending > 0.0 ? 1.0 : -1.0, g.climbing > 0.0 ? 1.0 : -1.0};
 }
 
 PidController::PidController(PidConfig config, RollTurnSigns roll) : config_(std::move(config)), roll_(roll) {

@@ -149,6 +149,17 @@ std::shared_ptr<const Reference> legs_reference(const Scale& sc, const std::vect
   return std::make_shared<WaypointReference>(pts, ends, name);
 }
 
+// Descending and climbing legs in turn, the first `down` if start_down, until they last T.
+std::vector<Leg> alternating(const Leg& down, const Leg& up, bool start_down, double T) {
+  std::vector<Leg> legs;
+  double t = 0.0;
+  for (bool d = start_down; t < T; d = !d) {
+    legs.push_back(d ? down : up);
+    t += legs.back().duration;
+  }
+  return legs;
+}
+
 // A yo-yo: descending and climbing legs at constant horizontal speed and heading.
 Drawn draw_yoyo(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
   const double psi = rng.uniform(0.0, 2 * kPi);
@@ -162,13 +173,7 @@ Drawn draw_yoyo(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
                  steady_pitch(model, gd, u / std::cos(gd))};
   const Leg up{period - td, Eigen::Vector3d(u * std::cos(psi), u * std::sin(psi), -u * std::tan(ga)),
                steady_pitch(model, ga, u / std::cos(ga))};
-  std::vector<Leg> legs;
-  double t = 0.0;
-  for (bool d = start_down; t < T; d = !d) {
-    legs.push_back(d ? down : up);
-    t += legs.back().duration;
-  }
-  return {legs_reference(sc, legs, sc.length(kStartDepth), "yoyo"),
+  return {legs_reference(sc, alternating(down, up, start_down, T), sc.length(kStartDepth), "yoyo"),
           text("yoyo period %.0f s depth %.2f m descent %.1f deg climb %.1f deg at %.3f m/s heading %.0f deg", period,
                amplitude, -gd / kRadPerDeg, ga / kRadPerDeg, u, psi / kRadPerDeg)};
 }
@@ -296,13 +301,7 @@ Drawn draw_dive(const GliderModel& model, const Scale& sc, Rng& rng, double T) {
                  steady_pitch(model, gd, V)};
   const Leg up{D / (V * std::sin(ga)), Eigen::Vector3d(ua * dir[0], ua * dir[1], -V * std::sin(ga)),
                steady_pitch(model, ga, V)};
-  std::vector<Leg> legs;
-  double t = 0.0;
-  for (bool d = true; t < T; d = !d) {
-    legs.push_back(d ? down : up);
-    t += legs.back().duration;
-  }
-  return {legs_reference(sc, legs, sc.length(kStartDepth), "dive"),
+  return {legs_reference(sc, alternating(down, up, true, T), sc.length(kStartDepth), "dive"),
           text("dive %.0f m descent %.1f deg climb %.1f deg at %.3f m/s heading %.0f deg", D, -gd / kRadPerDeg,
                ga / kRadPerDeg, V, psi / kRadPerDeg)};
 }

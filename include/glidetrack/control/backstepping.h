@@ -362,7 +362,7 @@ class BacksteppingController final : public Controller {
   // Turn-rate channel: the actuator it turns with, its last steady yaw-rate gain [rad/s per rad]
   // and its filtered command [rad].
   TurnActuator turn_ = TurnActuator::kTail;
-  double roll_gain_[2] = {0.0, 0.0};  // rolling mass: steady yaw rate per rad and m/s, diving and climbing
+  RollTurnGains roll_gain_;  // rolling mass: steady yaw rate per rad and m/s, diving and climbing
   double G_ = 0.0;
   bool tail_ready_ = false;
   double tail_f_ = 0.0;

@@ -42,6 +42,15 @@ struct LateralResponse {
   double slowest_decay = 0.0;
 };
 
+/// The steady yaw rate per rad of roll of the movable mass and per m/s of speed on the model's
+/// steady glides at -30 deg (descending) and +30 deg (climbing), taken at 0.3 m/s (the gain
+/// scales with the speed) [rad/s per rad and m/s]. std::invalid_argument if the model has no
+/// such glide or its roll does not turn it there.
+struct RollTurnGains {
+  double descending = 0.0, climbing = 0.0;
+};
+RollTurnGains roll_turn_gains(const GliderModel& model);
+
 /// Lateral response at state x (Euler-angle state of Eq. 1) with inputs u to the actuator `a`.
 /// Allocates nothing.
 LateralResponse lateral_response(const GliderModel& model, const Vector12& x, const Input& u,

@@ -90,9 +90,8 @@ struct RollTurnSigns {
   double descending = 1.0, climbing = -1.0;
 };
 
-/// The RollTurnSigns of `model`: the lateral response (lateral_response.h) to the rolling mass
-/// on its steady glides at -30 and +30 deg. std::invalid_argument if it has no such glide or
-/// no steady turning response there.
+/// The RollTurnSigns of `model`: the signs of roll_turn_gains() (lateral_response.h).
+/// std::invalid_argument if it has no such glide or no steady turning response there.
 RollTurnSigns roll_turn_signs(const GliderModel& model);
 
 class PidController final : public Controller {
