@@ -41,19 +41,15 @@ void track_direction(const ReferenceSample& ref, Eigen::Vector2d& t_hat, Eigen::
 }  // namespace
 
 BacksteppingController::BacksteppingController(const GliderModel& model, BacksteppingConfig config)
-    : model_(model), config_(std::move(config)) {
+    : model_(model), config_(std::move(config)), steer_(model_, config_.limits) {
   validate(config_);
   gamma_min_ = shallowest_glide_angle(model_.params().hydro, kGlideAlphaMax);
-  turn_ = turn_actuator(config_.limits);
-  if (turn_ == TurnActuator::kRollingMass) roll_gain_ = roll_turn_gains(model_);
 }
 
 void BacksteppingController::reset() {
   filters_ready_ = false;
   r_c_ = v_c_ = 0.0;
-  G_ = 0.0;
-  tail_ready_ = false;
-  tail_f_ = 0.0;
+  steer_.reset();
   integral_ = IntegralState{};
   last_ = ErrorDynamics{};
 }
@@ -138,38 +134,9 @@ double BacksteppingController::sideslip_delta(const Vector12& x, const ErrorDyna
 double BacksteppingController::turn_rate_command(const Vector12& x, const ReferenceSample& ref,
                                                const ErrorDynamics& ed, const ControlContext& ctx) {
   const TurnRateYawGains& g = config_.turn_rate;
-  if (x.segment<3>(kV1).norm() < g.v_min) {
-    tail_ready_ = false;
-    return 0.0;
-  }
-  // Steady yaw rate per rad of tail at this state. Where the linearised lateral mode has no
-  // steady state (briefly, e.g. through a pitch reversal), the last one stands in.
-  // A rolling mass: the response of the same glide wings level, with the mass centred. The law
-  // below asks for gamma = psi_dot_d / G, a secant through gamma = 0; at a large roll the
-  // incremental gain of the rolled state may change its sign while the roll still turns the
-  // glider the same way (Seawing diving at 53 deg), and a law on that gain would roll harder
-  // into the wrong turn. A tail keeps the response of the present state (the paper's vehicle).
-  Vector12 x_lat = x;
-  Input u_lat = ctx.achieved;
-  if (turn_ == TurnActuator::kRollingMass) {
-    x_lat[kPhi] = x_lat[kV2] = x_lat[kW1] = x_lat[kW3] = 0.0;
-    u_lat.gamma = 0.0;
-  }
-  const LateralResponse lat = lateral_response(model_, x_lat, u_lat, turn_);
-  if (turn_ == TurnActuator::kRollingMass) {
-    // Near a reversal of the roll's turn (a slow, steep climb) the response is too weak to
-    // invert, or of the wrong sense for the glide: the law then takes a quarter of the gain of
-    // the model's steady glide in that sense at this speed, so that it never rolls harder into
-    // a turn the glide cannot make.
-    const double sink = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1))[2];
-    const double G_glide = (sink >= 0.0 ? roll_gain_.descending : roll_gain_.climbing) * x.segment<3>(kV1).norm();
-    const double floor = 0.25 * std::abs(G_glide);
-    G_ = lat.psi_rate_gain * G_glide > 0.0 && std::abs(lat.psi_rate_gain) >= floor ? lat.psi_rate_gain
-                                                                                    : std::copysign(floor, G_glide);
-  } else if (std::abs(lat.psi_rate_gain) > 1e-9) {
-    G_ = lat.psi_rate_gain;
-  }
-  if (!(std::abs(G_) > 1e-9)) return 0.0;
+  if (x.segment<3>(kV1).norm() < g.v_min) return steer_.centred();
+  // Steady yaw rate per rad of the turning actuator at this state (turn_steering.h).
+  if (!steer_.update_gain(x, ctx.achieved)) return 0.0;
   const double k_psi = std::min(g.k_psi, x.segment<3>(kV1).norm() / g.heading_distance);
 
   // Heading error and the rate of the direction aimed at: P_d itself (e_psi of Eq. 6) or the
@@ -207,16 +174,7 @@ double BacksteppingController::turn_rate_command(const Vector12& x, const Refere
   }
   // The wanted yaw rate, bounded smoothly by the steady rate that tail_budget of the actuator's
   // range holds, and the actuator position of the steady lateral response that gives it.
-  const ChannelLimits& lim = turn_ == TurnActuator::kTail ? config_.limits.delta : config_.limits.gamma;
-  const double r_max = std::abs(G_) * g.tail_budget * std::min(-lim.min, lim.max);
-  const double psi_dot_d = r_max * std::tanh((eta_dot + k_psi * e_psi) / r_max);
-  const double delta = clamp_to_range(lim, psi_dot_d / G_);
-  if (g.tail_filter <= 0.0) return delta;
-  // First-order filter on the command: estimate noise stays off the servo.
-  if (!tail_ready_) tail_f_ = turn_input(ctx.achieved, turn_);
-  tail_ready_ = true;
-  tail_f_ += (1.0 - std::exp(-ctx.period / g.tail_filter)) * (delta - tail_f_);
-  return tail_f_;
+  return steer_.command(eta_dot + k_psi * e_psi, g.tail_budget, g.tail_filter, ctx.period, ctx.achieved);
 }
 
 Input BacksteppingController::compute(const State& x, const ReferenceSample& ref, double /*t*/,
@@ -250,7 +208,7 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
   if (config_.yaw == YawChannel::kSideslip) {
     delta_cmd = sideslip_delta(x.x, ed, ctx);
   } else if (config_.yaw == YawChannel::kTurnRate) {
-    (turn_ == TurnActuator::kTail ? delta_cmd : gamma_cmd) = turn_rate_command(x.x, r, ed, ctx);
+    (steer_.actuator() == TurnActuator::kTail ? delta_cmd : gamma_cmd) = turn_rate_command(x.x, r, ed, ctx);
   } else if (simplified) {
     delta_cmd = Gamma[1] / F(1, 2);  // Eq. (19)
   } else {
@@ -273,10 +231,11 @@ Input BacksteppingController::compute(const State& x, const ReferenceSample& ref
   if (ig.active() || config_.glide_path.k_i > 0.0) advance_integrators(x.x, ref, ed, cmd, ctx);
   // A state far outside the law's domain can leave a filter or an integrator non-finite; it
   // starts afresh rather than poisoning every later command.
-  if (!(std::isfinite(r_c_) && std::isfinite(v_c_) && std::isfinite(G_) && std::isfinite(tail_f_))) {
-    filters_ready_ = tail_ready_ = false;
-    r_c_ = v_c_ = G_ = tail_f_ = 0.0;
+  if (!(std::isfinite(r_c_) && std::isfinite(v_c_))) {
+    filters_ready_ = false;
+    r_c_ = v_c_ = 0.0;
   }
+  steer_.drop_if_non_finite();
   if (!(std::isfinite(integral_.sigma_z) && std::isfinite(integral_.sigma_n) && std::isfinite(integral_.sigma_t) &&
         std::isfinite(integral_.pitch_offset) && std::isfinite(integral_.depth_offset)))
     integral_ = IntegralState{};

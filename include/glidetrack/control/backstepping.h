@@ -41,6 +41,7 @@
 #include "glidetrack/actuators/actuators.h"
 #include "glidetrack/control/controller.h"
 #include "glidetrack/control/lateral_response.h"
+#include "glidetrack/control/turn_steering.h"
 #include "glidetrack/control/error_dynamics.h"
 #include "glidetrack/io/param_schema.h"
 #include "glidetrack/model/glider_model.h"
@@ -359,13 +360,8 @@ class BacksteppingController final : public Controller {
   bool filters_ready_ = false;
   double r_c_ = 0.0;  // filtered virtual yaw rate [rad/s]
   double v_c_ = 0.0;  // filtered virtual sway velocity [m/s]
-  // Turn-rate channel: the actuator it turns with, its last steady yaw-rate gain [rad/s per rad]
-  // and its filtered command [rad].
-  TurnActuator turn_ = TurnActuator::kTail;
-  RollTurnGains roll_gain_;  // rolling mass: steady yaw rate per rad and m/s, diving and climbing
-  double G_ = 0.0;
-  bool tail_ready_ = false;
-  double tail_f_ = 0.0;
+  // Turn-rate channel: the actuator it turns with, its steady yaw-rate gain and filter.
+  TurnSteering steer_;
   IntegralState integral_;
   double gamma_min_ = 0.0;  // shallowest glide angle magnitude of the model [rad]
 };
