@@ -12,6 +12,8 @@ const char* to_string(StopReason r) {
     case StopReason::kFailsafe: return "failsafe";
     case StopReason::kClock: return "clock";
     case StopReason::kNoConnection: return "no_connection";
+    case StopReason::kMissionComplete: return "mission_complete";
+    case StopReason::kInfeasible: return "infeasible";
   }
   return "unknown";
 }

@@ -36,7 +36,7 @@ void PlantSimulator::reset(const Vector12& x0, const Input& u0) {
 
 void PlantSimulator::step(double t, double h) {
   achieved_ = actuator_step(settings_.limits, achieved_, command_, h);
-  current_.step(h);
+  current_.step(h, xq_[kPlantP + 2]);  // a sheared current at the depth of the step's start
   if (settings_.integrator == IntegratorKind::kDopri5)
     integrate_dopri5(model_, achieved_, xq_, t, t + h, settings_.tolerances);
   else if (current_.still())

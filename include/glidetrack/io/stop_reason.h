@@ -12,6 +12,8 @@ enum class StopReason {
   kFailsafe,      ///< "failsafe": the robot runtime's failsafe ended the mission
   kClock,         ///< "clock": the robot runtime's clock was implausible
   kNoConnection,  ///< "no_connection": no robot server answered
+  kMissionComplete,  ///< "mission_complete": the mission's last waypoint and loiter are done
+  kInfeasible,    ///< "infeasible": the vehicle made no progress against the current
 };
 
 /// The name run.json gives the reason, e.g. "non_finite".

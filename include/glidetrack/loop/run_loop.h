@@ -3,7 +3,8 @@
 // control instants t_k = k T, k = 0..N, with the command held between them (zero-order hold).
 // At each instant:
 //   command = policy(t_k, x_k, achieved_k)
-//   sink(t_k, x_k, achieved_k, command, euler_limit)      (one log row)
+//   sink(t_k, x_k, achieved_k, command, euler_limit)      (one log row; a sink that returns
+//                                                          bool may end the run: true stops it)
 // then the plant advances over the period toward `command`, and between(t_i) is called at each
 // integration instant strictly inside it (where simulated sensors sample the plant).
 //
@@ -36,6 +37,8 @@ struct SimulationResult {
   /// policy then computed on a singular or discontinuous Euler-angle state.
   long euler_limit_samples = 0;
   double t_euler_limit = -1.0;  ///< time of the first such sample [s]; -1 if none
+  /// The sink ended the run (a sink that returns bool, true to stop after its sample).
+  bool stopped_by_sink = false;
 };
 
 /// Index of the first non-finite element of x, or -1.
@@ -71,10 +74,19 @@ SimulationResult run_loop(PlantSimulator& plant, const SimulationSettings& setti
     if (!std::isfinite(command.rp1)) return fail(t, "command rp1");
     if (!std::isfinite(command.delta)) return fail(t, "command delta");
     const bool euler_limit = plant.take_euler_limit_passed() || euler_domain_left(x[kTheta]);
-    sink(t, x, plant.achieved(), command, euler_limit);
+    bool stop = false;
+    if constexpr (std::is_same_v<std::invoke_result_t<Sink&, double, const Vector12&, const Input&, const Input&, bool>,
+                                 bool>)
+      stop = sink(t, x, plant.achieved(), command, euler_limit);
+    else
+      sink(t, x, plant.achieved(), command, euler_limit);
     if (euler_limit && result.euler_limit_samples++ == 0) result.t_euler_limit = t;
     result.t_end = t;
     result.control_steps = k + 1;
+    if (stop) {
+      result.stopped_by_sink = true;
+      break;
+    }
     if (k == n_control) break;
     plant.set_command(command);
     plant.advance(t, substeps, between);
