@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The library's folders are layers, and includes point down only (the README's "Layout"):
-//   app -> simulation, identification, robot -> loop -> control, estimation, references -> io
+//   app -> simulation, identification, robot -> loop, guidance -> control, estimation, references -> io
 //       -> integration, actuators -> model, optimization;   util is used by any layer and uses none.
 // loop/ holds the two pieces every loop is made of (the plant simulator and the control cycle),
 // the simulation loop and the log layout; simulation/, identification/ and robot/ compose them.
@@ -27,7 +27,7 @@ const std::map<std::string, int>& layer_of() {
   static const std::map<std::string, int> layers = {
       {"util", -1},       {"model", 0},          {"optimization", 0}, {"actuators", 1},
       {"integration", 1}, {"io", 2},             {"references", 3},   {"control", 3},
-      {"estimation", 3},  {"loop", 4},           {"simulation", 5},   {"identification", 5},
+      {"estimation", 3},  {"loop", 4},           {"guidance", 4},           {"simulation", 5},   {"identification", 5},
       {"robot", 5},       {"app", 6},
   };
   return layers;

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Path following of a mission (docs/guidance.md): a guidance law and the inner loops it feeds,
+// with no clock.
+//
+// Laws:
+//  - kAlos, kIlos: line_of_sight.h's heading and pitch, through the reference filter, to the
+//    autopilot (autopilot.h): buoyancy of the steady glide per leg and sense, pitch, heading.
+//  - kBackstepping: the project's law. The proposed backstepping controller (backstepping.h,
+//    the vehicle's preset) tracks a reference point P_d(s_d) on the path whose path parameter
+//    s_d has a speed assignment instead of a clock:
+//      s_d_dot = U (1 - tanh((s_d - s) / L)),   U = V cos(glide angle) of the leg's glide,
+//    s the vehicle's own path distance: the point runs at the glide's horizontal speed while
+//    abreast of the vehicle, waits for it when a current holds it back, and catches up when it
+//    is ahead, so the tracker's errors are errors across and below the path, never in time.
+//    P_d = [p(s_d), z_p(u_d), theta_s], theta_s the pitch of the steady glide there and u_d the
+//    profile distance of s_d (MissionPath::profile), with
+//    P_dot = [t s_d_dot, z_p' s_d_dot, 0] and P_ddot = [t s_d_ddot + kappa n s_d_dot^2,
+//    z_p' s_d_ddot, 0].
+//  - kTracking: the same controller and path with s_d_dot = U: trajectory tracking on a clock,
+//    to compare against (docs/guidance.md, "Path following against trajectory tracking").
+// Every law measures its errors with the same MissionTracker (mission.h).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glidetrack/control/backstepping.h"
+#include "glidetrack/guidance/autopilot.h"
+#include "glidetrack/guidance/line_of_sight.h"
+#include "glidetrack/guidance/mission.h"
+#include "glidetrack/model/steady_glide.h"
+
+namespace glidetrack {
+
+enum class GuidanceLaw { kAlos, kIlos, kBackstepping, kTracking };
+
+/// "alos", "ilos", "backstepping", "tracking".
+const char* to_string(GuidanceLaw law);
+
+/// Gains of the speed assignment of kBackstepping.
+struct SpeedAssignment {
+  double distance = 10.0;  ///< L: the reference waits for the vehicle over this path distance [m]
+};
+
+template <>
+struct ParamSchema<SpeedAssignment> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    v.field(number("distance", &SpeedAssignment::distance, "m", positive(),
+                   "L of s_d_dot = U (1 - tanh((s_d - s) / L))"));
+  }
+};
+
+/// One guidance law with its gains, as a guidance file names it.
+struct PathFollowerConfig {
+  std::string name;
+  GuidanceLaw law = GuidanceLaw::kAlos;
+  LosGains los;                   ///< kAlos, kIlos
+  ReferenceFilterGains filter;    ///< kAlos, kIlos
+  AutopilotGains autopilot;       ///< kAlos, kIlos
+  SpeedAssignment speed;          ///< kBackstepping
+  BacksteppingConfig controller;  ///< kBackstepping, kTracking: the inner tracking controller
+};
+
+/// The steady glides a mission asks of a vehicle: for each leg (and the loiter, index legs()),
+/// descending and climbing. Throws std::invalid_argument naming the leg if a glide does not
+/// exist or needs inputs outside the actuator ranges.
+class GlideSchedule {
+ public:
+  GlideSchedule(const GliderModel& model, const MissionPath& path, const ActuatorLimits& limits);
+  /// The glide for the errors e: its leg, and the sense of the path there.
+  const SteadyGlide& at(const PathErrors& e) const;
+  /// The glide of leg `leg` (legs() for the loiter) in sense 0 (descending) or 1 (climbing).
+  const SteadyGlide& at(int leg, int sense) const;
+  /// The glide at path distance s and profile distance u (MissionPath::profile), by the leg
+  /// and the path's sense there.
+  const SteadyGlide& at_s(double s, double u) const;
+  /// The first leg's glides: the starting angle-of-attack estimates of ALOS.
+  const SteadyGlide& descending() const { return glides_.front()[0]; }
+  const SteadyGlide& climbing() const { return glides_.front()[1]; }
+
+ private:
+  const MissionPath* path_;
+  std::vector<std::array<SteadyGlide, 2>> glides_;  // per leg and the loiter; [descending, climbing]
+};
+
+/// What the follower did at its last compute(), for logs and tests.
+struct FollowerStatus {
+  PathErrors errors;          ///< the vehicle's, from the tracker
+  AttitudeCommand command;    ///< kAlos, kIlos: after the reference filter
+  LosCommand los;             ///< kAlos, kIlos: before it
+  double estimate_h = 0.0;    ///< beta_hat (kAlos) or y_int (kIlos)
+  double estimate_v = 0.0;    ///< alpha_hat or z_int of the present sense
+  double s_ref = 0.0;         ///< kBackstepping, kTracking: s_d [m]
+  double s_ref_rate = 0.0;    ///< s_d_dot [m/s]
+  ReferenceSample reference;  ///< kBackstepping, kTracking: P_d(s_d)
+};
+
+class PathFollower {
+ public:
+  /// Keeps references to model and path. Throws std::invalid_argument on bad gains or a mission
+  /// the vehicle cannot glide (GlideSchedule).
+  PathFollower(const GliderModel& model, const MissionPath& path, const PathFollowerConfig& config,
+               const ActuatorLimits& limits);
+
+  /// Starts a run with the vehicle at state x0.
+  void reset(const Vector12& x0);
+  /// The command at time t [s] for state x; allocates nothing.
+  Input compute(const Vector12& x, double t, const ControlContext& ctx);
+
+  const MissionTracker& tracker() const { return tracker_; }
+  const FollowerStatus& status() const { return status_; }
+  const GlideSchedule& glides() const { return glides_; }
+  const PathFollowerConfig& config() const { return config_; }
+
+ private:
+  ReferenceSample reference(double s, double u, double s_dot, double s_ddot) const;
+
+  const GliderModel& model_;
+  const MissionPath& path_;
+  PathFollowerConfig config_;
+  ActuatorLimits limits_;
+  GlideSchedule glides_;
+  MissionTracker tracker_;
+  FollowerStatus status_;
+  // kAlos, kIlos
+  AdaptiveLos alos_;
+  IntegralLos ilos_;
+  AngleFilter psi_filter_, theta_filter_;
+  std::optional<Autopilot> autopilot_;
+  // kBackstepping, kTracking
+  std::optional<BacksteppingController> tracker_law_;
+  double s_ref_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace glidetrack

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "glidetrack/guidance/autopilot.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "glidetrack/actuators/actuators.h"
+#include "glidetrack/model/kinematics.h"
+
+namespace glidetrack {
+
+Autopilot::Autopilot(const GliderModel& model, const ActuatorLimits& limits, const AutopilotGains& gains)
+    : model_(model), limits_(limits), g_(gains), steer_(model, limits) {
+  if (const std::string problem = check_params(g_); !problem.empty())
+    throw std::invalid_argument("autopilot: " + problem);
+  validate(limits_);
+}
+
+void Autopilot::reset() { steer_.reset(); }
+
+Input Autopilot::compute(const Vector12& x, const AttitudeCommand& c, const ControlContext& ctx) {
+  Input u;
+  u.m0 = c.m0;
+  // Heading.
+  const double V = x.segment<3>(kV1).norm();
+  double turn = 0.0;
+  if (V < g_.v_min) {
+    turn = steer_.centred();
+  } else if (steer_.update_gain(x, ctx.achieved)) {
+    const double k = std::min(g_.k_psi, V / g_.heading_distance);
+    turn = steer_.command(c.r + k * wrap_angle(c.psi - x[kPsi]), g_.turn_budget, g_.turn_filter, ctx.period,
+                          ctx.achieved);
+  }
+  (steer_.actuator() == TurnActuator::kTail ? u.delta : u.gamma) = turn;
+
+  // Pitch: the movable mass that gives the wanted pitch acceleration with the buoyancy and the
+  // tail that will act over the next period.
+  Input at = ctx.achieved;
+  at.m0 = channel_step(limits_.m0, ctx.achieved.m0, c.m0, ctx.period);
+  if (limits_.delta.used) at.delta = channel_step(limits_.delta, ctx.achieved.delta, u.delta, ctx.period);
+  const InputAffineAccel acc = model_.input_affine(x, at);
+  const double w = g_.pitch_frequency, zeta = g_.pitch_damping;
+  const double theta_dot = std::cos(x[kPhi]) * x[kW2] - std::sin(x[kPhi]) * x[kW3];
+  const double wanted = w * w * wrap_angle(c.theta - x[kTheta]) + 2.0 * zeta * w * (c.q - theta_dot);
+  const double b = acc.B(4, 1);
+  const double rest = acc.drift[4] + acc.B(4, 0) * at.m0 + acc.B(4, 2) * at.delta + acc.B(4, 3) * at.delta * at.delta;
+  u.rp1 = std::abs(b) > 1e-12 ? (wanted - rest) / b : ctx.achieved.rp1;
+  return bounded_command(u, ctx.achieved, limits_);
+}
+
+}  // namespace glidetrack

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "glidetrack/guidance/path_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
+#include "glidetrack/model/kinematics.h"
+#include "glidetrack/util/constants.h"
+
+namespace glidetrack {
+
+const char* to_string(GuidanceLaw law) {
+  switch (law) {
+    case GuidanceLaw::kAlos: return "alos";
+    case GuidanceLaw::kIlos: return "ilos";
+    case GuidanceLaw::kBackstepping: return "backstepping";
+    case GuidanceLaw::kTracking: return "tracking";
+  }
+  return "?";
+}
+
+namespace {
+
+SteadyGlide glide_or_throw(const GliderModel& model, double glide_angle, double speed, const ActuatorLimits& limits,
+                           const std::string& where) {
+  const SteadyGlideResult r = inverse_steady_glide(model, glide_angle, speed);
+  const std::string what = where + ": the " + (glide_angle < 0.0 ? "descending" : "climbing") + " glide at " +
+                           significant(std::abs(glide_angle) / kRadPerDeg, 4, kInMessage) + " deg and " +
+                           significant(speed, 4, kInMessage) + " m/s";
+  if (!r) throw std::invalid_argument(what + " does not exist: " + r.reason);
+  if (const std::string out = check_within_limits(*r.glide, limits); !out.empty())
+    throw std::invalid_argument(what + " needs " + out);
+  return *r.glide;
+}
+
+}  // namespace
+
+GlideSchedule::GlideSchedule(const GliderModel& model, const MissionPath& path, const ActuatorLimits& limits)
+    : path_(&path) {
+  const Mission& m = path.mission();
+  std::array<SteadyGlide, 2> yoyo{};
+  const bool band = m.depth == MissionDepth::kYoyo || path.has_loiter();
+  if (band)
+    yoyo = {glide_or_throw(model, -m.glide_angle, m.speed, limits, "the yo-yo"),
+            glide_or_throw(model, m.glide_angle, m.speed, limits, "the yo-yo")};
+  for (int k = 0; k < path.legs(); ++k) {
+    if (m.depth == MissionDepth::kYoyo) {
+      glides_.push_back(yoyo);
+      continue;
+    }
+    // A 3-D leg is one glide at the leg's own angle.
+    const double L = path.waypoint_s(k + 1) - path.waypoint_s(k);
+    const double angle = -std::atan((m.waypoints[k + 1][2] - m.waypoints[k][2]) / L);  // > 0 climbing
+    const SteadyGlide g = glide_or_throw(model, angle, m.speed, limits, "leg " + std::to_string(k));
+    glides_.push_back({g, g});
+  }
+  glides_.push_back(band ? yoyo : glides_.back());
+}
+
+const SteadyGlide& GlideSchedule::at(const PathErrors& e) const { return at(e.leg, glide_sense(e.pi_v)); }
+
+const SteadyGlide& GlideSchedule::at(int leg, int sense) const {
+  return glides_[std::clamp(leg, 0, static_cast<int>(glides_.size()) - 1)][sense];
+}
+
+const SteadyGlide& GlideSchedule::at_s(double s, double u) const {
+  const MissionPath& p = *path_;
+  int leg = p.legs();
+  if (!(s >= p.length() && p.has_loiter())) {
+    leg = 0;
+    while (leg + 1 < p.legs() && s >= p.waypoint_s(leg + 1)) ++leg;
+  }
+  return glides_[leg][p.depth_slope(u) > 0.0 ? 0 : 1];
+}
+
+PathFollower::PathFollower(const GliderModel& model, const MissionPath& path, const PathFollowerConfig& config,
+                           const ActuatorLimits& limits)
+    : model_(model),
+      path_(path),
+      config_(config),
+      limits_(limits),
+      glides_(model, path, limits),
+      tracker_(path),
+      alos_(config.los, glides_.descending().alpha, glides_.climbing().alpha),
+      ilos_(config.los),
+      psi_filter_(config.filter),
+      theta_filter_(config.filter) {
+  if (const std::string problem = check_params(config_.los); !problem.empty())
+    throw std::invalid_argument("guidance " + config_.name + ": " + problem);
+  if (config_.law == GuidanceLaw::kAlos || config_.law == GuidanceLaw::kIlos) {
+    autopilot_.emplace(model, limits, config_.autopilot);
+  } else {
+    config_.controller.limits = limits;
+    tracker_law_.emplace(model, config_.controller);
+  }
+}
+
+void PathFollower::reset(const Vector12& x0) {
+  tracker_.reset();
+  alos_.reset();
+  ilos_.reset();
+  psi_filter_.reset(x0[kPsi]);
+  theta_filter_.reset(x0[kTheta]);
+  if (autopilot_) autopilot_->reset();
+  if (tracker_law_) tracker_law_->reset();
+  s_ref_ = 0.0;
+  started_ = false;
+  status_ = FollowerStatus{};
+}
+
+ReferenceSample PathFollower::reference(double s, double u, double s_dot, double s_ddot) const {
+  ReferenceSample r;
+  const double a = path_.azimuth(s);
+  const Eigen::Vector2d t(std::cos(a), std::sin(a)), n(-std::sin(a), std::cos(a));
+  const double kappa = s >= path_.length() && path_.has_loiter() ? 1.0 / path_.mission().loiter_radius : 0.0;
+  const double slope = path_.depth_slope(u);
+  r.P << path_.point(s), path_.depth(u), glides_.at_s(s, u).theta;
+  r.P_dot << t * s_dot, slope * s_dot, 0.0;
+  r.P_ddot << t * s_ddot + kappa * s_dot * s_dot * n, slope * s_ddot, 0.0;
+  return r;
+}
+
+Input PathFollower::compute(const Vector12& x, double t, const ControlContext& ctx) {
+  const PathErrors& e = tracker_.update(t, x.head<3>());
+  status_.errors = e;
+  const double dt = ctx.period;
+  if (autopilot_) {
+    if (!started_) {
+      psi_filter_.reset(x[kPsi]);
+      theta_filter_.reset(x[kTheta]);
+    }
+    started_ = true;
+    const bool adaptive = config_.law == GuidanceLaw::kAlos;
+    status_.los = adaptive ? alos_.update(e, dt) : ilos_.update(e, dt);
+    const int sense = status_.los.sense;
+    status_.estimate_h = adaptive ? alos_.beta_hat() : ilos_.y_int();
+    status_.estimate_v = adaptive ? alos_.alpha_hat(sense) : ilos_.z_int(sense);
+    psi_filter_.update(status_.los.psi, dt);
+    theta_filter_.update(status_.los.theta, dt);
+    AttitudeCommand& c = status_.command;
+    c.psi = psi_filter_.angle();
+    c.r = psi_filter_.rate();
+    c.theta = theta_filter_.angle();
+    c.q = theta_filter_.rate();
+    c.m0 = glides_.at(e.leg, sense).m0;
+    return autopilot_->compute(x, c, ctx);
+  }
+  if (!started_) s_ref_ = e.s;
+  started_ = true;
+  const double u_ref = path_.profile(s_ref_, tracker_.flown(), e.s);
+  const SteadyGlide& g = glides_.at_s(s_ref_, u_ref);
+  const double U = g.V * std::cos(g.glide_angle);
+  double s_dot = U, s_ddot = 0.0;
+  if (config_.law == GuidanceLaw::kBackstepping) {
+    const double L = config_.speed.distance, d = std::tanh((s_ref_ - e.s) / L);
+    s_dot = U * (1.0 - d);
+    const Eigen::Vector3d v_I = rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1);
+    const double s_dot_vehicle = v_I[0] * std::cos(e.pi_h) + v_I[1] * std::sin(e.pi_h);
+    s_ddot = -U * (1.0 - d * d) * (s_dot - s_dot_vehicle) / L;
+  }
+  status_.s_ref = s_ref_;
+  status_.s_ref_rate = s_dot;
+  status_.reference = reference(s_ref_, u_ref, s_dot, s_ddot);
+  State state;
+  state.x = x;
+  const Input u = tracker_law_->compute(state, status_.reference, t, ctx);
+  s_ref_ += s_dot * dt;
+  return u;
+}
+
+}  // namespace glidetrack
