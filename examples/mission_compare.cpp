@@ -63,11 +63,11 @@ bool fly(Setup s) {
   std::printf("%s: 3 legs of %.0f m, yo-yo %.3g-%.3g m at %.0f deg, %.3g m/s; current %.3g m/s east, "
               "switch radius %.3g m\n",
               s.vehicle.c_str(), 50 * L, m.depth_min, m.depth_max, s.glide_deg, s.speed, s.current, s.switch_radius);
-  std::printf("%-13s %-17s %9s %9s %9s %9s %7s %8s %8s %9s %9s\n", "law", "end", "rms y_e", "max y_e", "rms e_v",
+  std::printf("%-15s %-17s %9s %9s %9s %9s %7s %8s %8s %9s %9s\n", "law", "end", "rms y_e", "max y_e", "rms e_v",
               "progress", "reached", "time", "pump", "mass", "turn");
   bool ok = true;
   for (const GuidanceLaw law : {GuidanceLaw::kAlos, GuidanceLaw::kIlos, GuidanceLaw::kBackstepping,
-                                GuidanceLaw::kTracking}) {
+                                GuidanceLaw::kPathParameter, GuidanceLaw::kTracking}) {
     PathFollowerConfig c;
     c.name = to_string(law);
     c.law = law;
@@ -79,10 +79,12 @@ bool fly(Setup s) {
     c.autopilot.heading_distance = 0.65 * L;
     c.autopilot.turn_filter = 5.0;
     c.speed.distance = 0.5 * L;
+    c.course.delta_h = c.course.delta_v = L;
+    c.course.k_course = 0.05;
     c.controller = preset;
     const MissionRunResult r = run_mission(model, model, path, c, sim, current, x0, Input{});
     const MissionMetrics& mm = r.metrics;
-    std::printf("%-13s %-17s %9.3f %9.3f %9.3f %8.0f%% %4d/%-2d %8.0f %6.3f kg %7.3f m %5.1f rad\n", to_string(law),
+    std::printf("%-15s %-17s %9.3f %9.3f %9.3f %8.0f%% %4d/%-2d %8.0f %6.3f kg %7.3f m %5.1f rad\n", to_string(law),
                 to_string(r.reason), mm.rms_cross, mm.max_cross, mm.rms_vertical, 100.0 * mm.progress / mm.path_length,
                 mm.reached, mm.waypoints, mm.time, mm.pump_travel, mm.mass_travel, mm.turn_travel);
     if (r.reason == StopReason::kNonFinite || mm.euler_limit_samples > 0) ok = false;

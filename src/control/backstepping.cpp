@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/control/backstepping.h"
 
+#include "glidetrack/control/current_observer.h"
+
 #include "glidetrack/control/lateral_response.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/model/steady_glide.h"
@@ -255,18 +257,11 @@ double BacksteppingController::speed_ratio(const Vector12& x, const ReferenceSam
 
 void BacksteppingController::observe_current(const Vector12& x, double dt) {
   IntegralState& s = integral_;
-  const CurrentObserverGains& g = config_.current_observer;
-  const Eigen::Vector2d p = x.head<2>();
-  if (s.last_period > 0.0) {
-    const Eigen::Vector2d ground = (p - s.last_position) / s.last_period;
-    const Eigen::Vector2d water = (rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1)).head<2>();
-    Eigen::Vector2d c = s.current + (1.0 - std::exp(-s.last_period / g.time_constant)) * (ground - water - s.current);
-    if (!c.allFinite()) c.setZero();
-    if (c.norm() > g.max_speed) c *= g.max_speed / c.norm();
-    s.current = c;
-  }
-  s.last_position = p;
-  s.last_period = std::isfinite(dt) && dt > 0.0 ? dt : 0.0;
+  CurrentEstimate e{s.current, s.last_position, s.last_period};
+  glidetrack::observe_current(config_.current_observer.time_constant, config_.current_observer.max_speed, x, dt, e);
+  s.current = e.current;
+  s.last_position = e.last_position;
+  s.last_period = e.last_period;
 }
 
 void BacksteppingController::govern_depth(const Vector12& x, const ReferenceSample& ref, double dt) {

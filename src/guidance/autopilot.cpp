@@ -18,21 +18,29 @@ Autopilot::Autopilot(const GliderModel& model, const ActuatorLimits& limits, con
 
 void Autopilot::reset() { steer_.reset(); }
 
-Input Autopilot::compute(const Vector12& x, const AttitudeCommand& c, const ControlContext& ctx) {
-  Input u;
-  u.m0 = c.m0;
-  // Heading.
-  const double V = x.segment<3>(kV1).norm();
-  double turn = 0.0;
-  if (V < g_.v_min) {
-    turn = steer_.centred();
-  } else if (steer_.update_gain(x, ctx.achieved)) {
-    const double k = std::min(g_.k_psi, V / g_.heading_distance);
-    turn = steer_.command(c.r + k * wrap_angle(c.psi - x[kPsi]), g_.turn_budget, g_.turn_filter, ctx.period,
-                          ctx.achieved);
-  }
-  (steer_.actuator() == TurnActuator::kTail ? u.delta : u.gamma) = turn;
+double Autopilot::steer(const Vector12& x, double wanted, const ControlContext& ctx) {
+  if (x.segment<3>(kV1).norm() < g_.v_min) return steer_.centred();
+  if (!steer_.update_gain(x, ctx.achieved)) return 0.0;
+  return steer_.command(wanted, g_.turn_budget, g_.turn_filter, ctx.period, ctx.achieved);
+}
 
+Input Autopilot::compute(const Vector12& x, const AttitudeCommand& c, const ControlContext& ctx) {
+  const double V = x.segment<3>(kV1).norm();
+  const double k = std::min(g_.k_psi, V / g_.heading_distance);
+  Input u;
+  (steer_.actuator() == TurnActuator::kTail ? u.delta : u.gamma) = steer(x, c.r + k * wrap_angle(c.psi - x[kPsi]), ctx);
+  return finish(x, u, c, ctx);
+}
+
+Input Autopilot::compute_with_yaw_rate(const Vector12& x, double yaw_rate, const AttitudeCommand& c,
+                                       const ControlContext& ctx) {
+  Input u;
+  (steer_.actuator() == TurnActuator::kTail ? u.delta : u.gamma) = steer(x, yaw_rate, ctx);
+  return finish(x, u, c, ctx);
+}
+
+Input Autopilot::finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx) const {
+  u.m0 = c.m0;
   // Pitch: the movable mass that gives the wanted pitch acceleration with the buoyancy and the
   // tail that will act over the next period.
   Input at = ctx.achieved;

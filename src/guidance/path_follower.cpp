@@ -17,6 +17,7 @@ const char* to_string(GuidanceLaw law) {
     case GuidanceLaw::kAlos: return "alos";
     case GuidanceLaw::kIlos: return "ilos";
     case GuidanceLaw::kBackstepping: return "backstepping";
+    case GuidanceLaw::kPathParameter: return "path_parameter";
     case GuidanceLaw::kTracking: return "tracking";
   }
   return "?";
@@ -90,7 +91,10 @@ PathFollower::PathFollower(const GliderModel& model, const MissionPath& path, co
       theta_filter_(config.filter) {
   if (const std::string problem = check_params(config_.los); !problem.empty())
     throw std::invalid_argument("guidance " + config_.name + ": " + problem);
-  if (config_.law == GuidanceLaw::kAlos || config_.law == GuidanceLaw::kIlos) {
+  if (const std::string problem = check_params(config_.course); !problem.empty())
+    throw std::invalid_argument("guidance " + config_.name + ": " + problem);
+  if (config_.law == GuidanceLaw::kAlos || config_.law == GuidanceLaw::kIlos ||
+      config_.law == GuidanceLaw::kBackstepping) {
     autopilot_.emplace(model, limits, config_.autopilot);
   } else {
     config_.controller.limits = limits;
@@ -109,6 +113,50 @@ void PathFollower::reset(const Vector12& x0) {
   s_ref_ = 0.0;
   started_ = false;
   status_ = FollowerStatus{};
+  current_ = CurrentEstimate{};
+  sense_ = GlideSenseSwitch{};
+}
+
+Input PathFollower::course_law(const Vector12& x, const PathErrors& e, const ControlContext& ctx) {
+  const CourseGains& g = config_.course;
+  observe_current(g.current_time_constant, g.current_max, x, ctx.period, current_);
+  const Eigen::Vector3d v_I = rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1);
+  const Eigen::Vector2d ground = v_I.head<2>() + current_.current;
+  const double U = ground.norm();
+  const double chi = U > config_.autopilot.v_min ? std::atan2(ground[1], ground[0]) : x[kPsi];
+  // Horizontal: the course chi_d of the LOS virtual control, and the yaw rate that makes
+  // V = y^2 / 2 + Delta^2 z^2 / 2 decrease (docs/guidance.md).
+  const double D = g.delta_h, y = e.cross;
+  const double y_dot = U * std::sin(chi - e.pi_h);
+  const double s_dot = U * std::cos(chi - e.pi_h);
+  const double chi_d = e.pi_h - std::atan(y / D);
+  const double chi_d_dot = e.curvature * s_dot - D * y_dot / (D * D + y * y);
+  const double z = wrap_angle(chi - chi_d);
+  const double yaw_rate = chi_d_dot - g.k_course * std::sin(z) - U * y * std::cos(chi_d - e.pi_h) / (D * D);
+  // Vertical: the flight path relative to the water, gamma = theta - alpha, asked to follow the
+  // LOS angle gamma_d; alpha is the body velocity's angle of attack, within alpha_band of the
+  // steady glide's (the model's where the glider is slower than half its glide, through an
+  // inflection: there alpha swings through large angles and would feed back into the pitch).
+  const double Dv = g.delta_v, ze = e.vertical * std::cos(e.pi_v);
+  const double gamma_d = e.pi_v + std::atan(ze / Dv);
+  const int sense = sense_.update(gamma_d, g.inflection_margin);
+  const SteadyGlide& glide = glides_.at(e.leg, sense);
+  const double alpha_measured = std::atan2(x[kV3], x[kV1]);
+  const double alpha = x.segment<3>(kV1).norm() >= 0.5 * glide.V
+                           ? glide.alpha + std::clamp(alpha_measured - glide.alpha, -g.alpha_band, g.alpha_band)
+                           : glide.alpha;
+  const double profile_rate = path_.depth_slope(e.profile) * U;  // dz_p/dt along the distance flown
+  const double ze_dot = (v_I[2] - profile_rate) * std::cos(e.pi_v);
+  AttitudeCommand& c = status_.command;
+  c.psi = chi_d;
+  c.r = yaw_rate;
+  c.theta = gamma_d + alpha;
+  c.q = -Dv * ze_dot / (Dv * Dv + ze * ze);
+  c.m0 = glide.m0;
+  status_.los.sense = sense;
+  status_.estimate_h = wrap_angle(chi - x[kPsi]);
+  status_.estimate_v = alpha;
+  return autopilot_->compute_with_yaw_rate(x, yaw_rate, c, ctx);
 }
 
 ReferenceSample PathFollower::reference(double s, double u, double s_dot, double s_ddot) const {
@@ -127,6 +175,7 @@ Input PathFollower::compute(const Vector12& x, double t, const ControlContext& c
   const PathErrors& e = tracker_.update(t, x.head<3>());
   status_.errors = e;
   const double dt = ctx.period;
+  if (config_.law == GuidanceLaw::kBackstepping) return course_law(x, e, ctx);
   if (autopilot_) {
     if (!started_) {
       psi_filter_.reset(x[kPsi]);
@@ -154,7 +203,7 @@ Input PathFollower::compute(const Vector12& x, double t, const ControlContext& c
   const SteadyGlide& g = glides_.at_s(s_ref_, u_ref);
   const double U = g.V * std::cos(g.glide_angle);
   double s_dot = U, s_ddot = 0.0;
-  if (config_.law == GuidanceLaw::kBackstepping) {
+  if (config_.law == GuidanceLaw::kPathParameter) {
     const double L = config_.speed.distance, d = std::tanh((s_ref_ - e.s) / L);
     s_dot = U * (1.0 - d);
     const Eigen::Vector3d v_I = rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1);

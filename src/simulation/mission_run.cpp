@@ -61,12 +61,13 @@ MissionColumns MissionColumns::add(LogLayout& layout, GuidanceLaw law) {
   c.cross = layout.add("cross_track");
   c.vertical = layout.add("vertical_track");
   c.reached = layout.add("reached");
-  c.los = law == GuidanceLaw::kAlos || law == GuidanceLaw::kIlos;
+  c.los = law == GuidanceLaw::kAlos || law == GuidanceLaw::kIlos || law == GuidanceLaw::kBackstepping;
+  const bool course = law == GuidanceLaw::kBackstepping;
   if (c.los) {
-    c.psi_cmd = layout.add("psi_cmd");
+    c.psi_cmd = layout.add(course ? "chi_cmd" : "psi_cmd");
     c.theta_cmd = layout.add("theta_cmd");
-    c.estimate_h = layout.add(law == GuidanceLaw::kAlos ? "beta_hat" : "y_int");
-    c.estimate_v = layout.add(law == GuidanceLaw::kAlos ? "alpha_hat" : "z_int");
+    c.estimate_h = layout.add(law == GuidanceLaw::kAlos ? "beta_hat" : law == GuidanceLaw::kIlos ? "y_int" : "crab");
+    c.estimate_v = layout.add(law == GuidanceLaw::kAlos ? "alpha_hat" : law == GuidanceLaw::kIlos ? "z_int" : "alpha");
   } else {
     c.s_ref = layout.add("s_ref");
     c.x_d = layout.add("x_d");

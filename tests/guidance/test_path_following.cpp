@@ -61,6 +61,7 @@ PathFollowerConfig law_config(const Vehicle& v, GuidanceLaw law) {
   c.autopilot.heading_distance = 0.65 * v.length;
   c.autopilot.turn_filter = 5.0;
   c.speed.distance = 0.5 * v.length;
+  c.course.delta_h = c.course.delta_v = v.length;
   c.controller = v.preset;
   return c;
 }
@@ -223,11 +224,20 @@ TEST_P(StraightLeg, IlosBringsTheCrossTrackErrorToZero) {
   EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
 }
 
-// On Seawing the backstepping law does not yet hold the track (docs/guidance.md, "Status").
-TEST(StraightLegMiniglider, TheBacksteppingLawBringsTheCrossTrackErrorToZero) {
-  const Vehicle v = vehicle("miniglider");
+TEST_P(StraightLeg, TheBacksteppingLawBringsTheCrossTrackErrorToZero) {
+  const Vehicle v = vehicle(GetParam());
   const double duration = 2500.0 * v.length / (10.0 * v.speed);
   const Settled s = fly_straight_leg(v, GuidanceLaw::kBackstepping, v.current, duration);
+  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
+  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
+  EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
+}
+
+// On Seawing the path-parameter law does not hold the track (docs/guidance.md, "Status").
+TEST(StraightLegMiniglider, ThePathParameterLawBringsTheCrossTrackErrorToZero) {
+  const Vehicle v = vehicle("miniglider");
+  const double duration = 2500.0 * v.length / (10.0 * v.speed);
+  const Settled s = fly_straight_leg(v, GuidanceLaw::kPathParameter, v.current, duration);
   ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
   EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
   EXPECT_LT(s.max_cross, 0.1 * v.length);

@@ -71,9 +71,15 @@ class Autopilot {
   void reset();
   /// The inputs for command c at state x, within the actuator ranges.
   Input compute(const Vector12& x, const AttitudeCommand& c, const ControlContext& ctx);
+  /// The same with the wanted yaw rate [rad/s] given instead of a heading: the turning actuator
+  /// holds it (a law that closes its own heading or course loop); c.psi and c.r are not used.
+  Input compute_with_yaw_rate(const Vector12& x, double yaw_rate, const AttitudeCommand& c, const ControlContext& ctx);
   const AutopilotGains& gains() const { return g_; }
 
  private:
+  Input finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx) const;
+  double steer(const Vector12& x, double wanted, const ControlContext& ctx);
+
   const GliderModel& model_;
   ActuatorLimits limits_;
   AutopilotGains g_;

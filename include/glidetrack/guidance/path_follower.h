@@ -5,7 +5,19 @@
 // Laws:
 //  - kAlos, kIlos: line_of_sight.h's heading and pitch, through the reference filter, to the
 //    autopilot (autopilot.h): buoyancy of the steady glide per leg and sense, pitch, heading.
-//  - kBackstepping: the project's law. The proposed backstepping controller (backstepping.h,
+//  - kBackstepping: the project's law, backstepping on the path errors with the course and the
+//    flight-path angle as virtual controls (docs/guidance.md, "The project's law"):
+//      chi_d = pi_h - atan(y_e / Delta_h),   z = ssa(chi - chi_d),
+//      psi_dot_wanted = chi_d_dot - k_chi sin z - U_g y_e cos(chi_d - pi_h) / Delta_h^2,
+//    which makes V = y_e^2 / 2 + Delta_h^2 (1 - cos z) decrease, V_dot = -U_g y_e^2 cos z /
+//    sqrt(Delta_h^2 + y_e^2) - k_chi Delta_h^2 sin^2 z, with the course chi and ground speed U_g
+//    measured over ground (water
+//    velocity plus the current observer's current), not adapted; and in the vertical plane
+//      gamma_d = pi_v + atan(z_e / Delta_v),   theta_d = gamma_d + alpha,
+//    alpha the angle of attack of the body velocity (within a band about the steady glide's),
+//    so the flight path relative to the water follows gamma_d at once, through every inflection. The autopilot's buoyancy schedule and
+//    pitch loop fly it; its heading loop holds psi_dot_wanted.
+//  - kPathParameter: the proposed backstepping controller (backstepping.h,
 //    the vehicle's preset) tracks a reference point P_d(s_d) on the path whose path parameter
 //    s_d has a speed assignment instead of a clock:
 //      s_d_dot = U (1 - tanh((s_d - s) / L)),   U = V cos(glide angle) of the leg's glide,
@@ -16,7 +28,7 @@
 //    profile distance of s_d (MissionPath::profile), with
 //    P_dot = [t s_d_dot, z_p' s_d_dot, 0] and P_ddot = [t s_d_ddot + kappa n s_d_dot^2,
 //    z_p' s_d_ddot, 0].
-//  - kTracking: the same controller and path with s_d_dot = U: trajectory tracking on a clock,
+//  - kTracking: the kPathParameter controller and path with s_d_dot = U: trajectory tracking on a clock,
 //    to compare against (docs/guidance.md, "Path following against trajectory tracking").
 // Every law measures its errors with the same MissionTracker (mission.h).
 #pragma once
@@ -28,6 +40,7 @@
 #include <vector>
 
 #include "glidetrack/control/backstepping.h"
+#include "glidetrack/control/current_observer.h"
 #include "glidetrack/guidance/autopilot.h"
 #include "glidetrack/guidance/line_of_sight.h"
 #include "glidetrack/guidance/mission.h"
@@ -35,12 +48,45 @@
 
 namespace glidetrack {
 
-enum class GuidanceLaw { kAlos, kIlos, kBackstepping, kTracking };
+enum class GuidanceLaw { kAlos, kIlos, kBackstepping, kPathParameter, kTracking };
 
-/// "alos", "ilos", "backstepping", "tracking".
+/// "alos", "ilos", "backstepping", "path_parameter", "tracking".
 const char* to_string(GuidanceLaw law);
 
-/// Gains of the speed assignment of kBackstepping.
+/// Gains of the project's law (kBackstepping).
+struct CourseGains {
+  double delta_h = 20.0;  ///< look-ahead distance of the course virtual control [m]
+  double delta_v = 20.0;  ///< look-ahead distance of the flight-path virtual control [m]
+  double k_course = 0.05; ///< course-error gain k_chi [1/s]
+  double current_time_constant = 60.0;  ///< time constant of the current observer [s]
+  double current_max = 1.0;             ///< bound on the observed current [m/s]
+  double inflection_margin = 0.0872665; ///< hysteresis of the glide's sense [rad], as LosGains
+  double alpha_band = 0.0523599;        ///< the angle of attack used stays this near the steady glide's [rad]
+};
+
+template <>
+struct ParamSchema<CourseGains> {
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using G = CourseGains;
+    v.field(number("delta_h", &G::delta_h, "m", positive(), "look-ahead distance of the course virtual control"));
+    v.field(number("delta_v", &G::delta_v, "m", positive(), "look-ahead distance of the flight-path virtual control"));
+    v.field(number("k_course", &G::k_course, "1/s", positive(), "gain k_chi of the course error"));
+    v.field(number("current_time_constant", &G::current_time_constant, "s", positive(),
+                   "time constant of the current observer (ground minus water velocity)")
+                .optional());
+    v.field(number("current_max", &G::current_max, "m/s", positive(), "bound on the observed current").optional());
+    v.field(number("inflection_margin", &G::inflection_margin, "rad", in_closed_open(0.0, 1.5707963267948966),
+                   "the glide changes sense when the flight path asked for passes this angle the other way")
+                .optional());
+    v.field(number("alpha_band", &G::alpha_band, "rad", non_negative(),
+                   "the measured angle of attack is used within this band about the steady glide's")
+                .optional());
+  }
+};
+
+/// Gains of the speed assignment of kPathParameter.
 struct SpeedAssignment {
   double distance = 10.0;  ///< L: the reference waits for the vehicle over this path distance [m]
 };
@@ -61,9 +107,10 @@ struct PathFollowerConfig {
   GuidanceLaw law = GuidanceLaw::kAlos;
   LosGains los;                   ///< kAlos, kIlos
   ReferenceFilterGains filter;    ///< kAlos, kIlos
-  AutopilotGains autopilot;       ///< kAlos, kIlos
-  SpeedAssignment speed;          ///< kBackstepping
-  BacksteppingConfig controller;  ///< kBackstepping, kTracking: the inner tracking controller
+  AutopilotGains autopilot;       ///< kAlos, kIlos, kBackstepping
+  CourseGains course;             ///< kBackstepping
+  SpeedAssignment speed;          ///< kPathParameter
+  BacksteppingConfig controller;  ///< kPathParameter, kTracking: the inner tracking controller
 };
 
 /// The steady glides a mission asks of a vehicle: for each leg (and the loiter, index legs()),
@@ -91,13 +138,13 @@ class GlideSchedule {
 /// What the follower did at its last compute(), for logs and tests.
 struct FollowerStatus {
   PathErrors errors;          ///< the vehicle's, from the tracker
-  AttitudeCommand command;    ///< kAlos, kIlos: after the reference filter
+  AttitudeCommand command;    ///< kAlos, kIlos: after the reference filter; kBackstepping: chi_d as psi, theta_d
   LosCommand los;             ///< kAlos, kIlos: before it
-  double estimate_h = 0.0;    ///< beta_hat (kAlos) or y_int (kIlos)
-  double estimate_v = 0.0;    ///< alpha_hat or z_int of the present sense
-  double s_ref = 0.0;         ///< kBackstepping, kTracking: s_d [m]
+  double estimate_h = 0.0;    ///< beta_hat (kAlos), y_int (kIlos), the crab angle chi - psi (kBackstepping) [rad, m s]
+  double estimate_v = 0.0;    ///< alpha_hat or z_int of the present sense, alpha (kBackstepping)
+  double s_ref = 0.0;         ///< kPathParameter, kTracking: s_d [m]
   double s_ref_rate = 0.0;    ///< s_d_dot [m/s]
-  ReferenceSample reference;  ///< kBackstepping, kTracking: P_d(s_d)
+  ReferenceSample reference;  ///< kPathParameter, kTracking: P_d(s_d)
 };
 
 class PathFollower {
@@ -132,7 +179,11 @@ class PathFollower {
   IntegralLos ilos_;
   AngleFilter psi_filter_, theta_filter_;
   std::optional<Autopilot> autopilot_;
-  // kBackstepping, kTracking
+  Input course_law(const Vector12& x, const PathErrors& e, const ControlContext& ctx);
+  // kBackstepping
+  CurrentEstimate current_;
+  GlideSenseSwitch sense_;
+  // kPathParameter, kTracking
   std::optional<BacksteppingController> tracker_law_;
   double s_ref_ = 0.0;
   bool started_ = false;

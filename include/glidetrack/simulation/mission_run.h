@@ -58,8 +58,9 @@ struct MissionRunResult {
 std::string mission_feasibility(const MissionPath& path, const GlideSchedule& glides, const CurrentModel& current);
 
 /// The columns a mission log adds to the base columns: leg, s, cross, vertical, reached, then
-/// the law's own (psi_cmd, theta_cmd, estimate_h, estimate_v for the LOS laws; s_ref, x_d, y_d,
-/// z_d, theta_d for the tracking laws).
+/// the law's own: psi_cmd, theta_cmd and beta_hat, alpha_hat (ALOS) or y_int, z_int (ILOS);
+/// chi_cmd, theta_cmd, crab, alpha (backstepping); s_ref, x_d, y_d, z_d, theta_d (path_parameter,
+/// tracking).
 struct MissionColumns {
   std::size_t leg = 0, s = 0, cross = 0, vertical = 0, reached = 0;
   std::size_t psi_cmd = 0, theta_cmd = 0, estimate_h = 0, estimate_v = 0;
