@@ -16,7 +16,10 @@ Autopilot::Autopilot(const GliderModel& model, const ActuatorLimits& limits, con
   validate(limits_);
 }
 
-void Autopilot::reset() { steer_.reset(); }
+void Autopilot::reset() {
+  steer_.reset();
+  sigma_ = 0.0;
+}
 
 double Autopilot::steer(const Vector12& x, double wanted, const ControlContext& ctx) {
   if (x.segment<3>(kV1).norm() < g_.v_min) return steer_.centred();
@@ -39,21 +42,26 @@ Input Autopilot::compute_with_yaw_rate(const Vector12& x, double yaw_rate, const
   return finish(x, u, c, ctx);
 }
 
-Input Autopilot::finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx) const {
+Input Autopilot::finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx) {
   u.m0 = c.m0;
-  // Pitch: the movable mass that gives the wanted pitch acceleration with the buoyancy and the
-  // tail that will act over the next period.
+  // Pitch: the movable mass about the steady glide's, by the wanted pitch acceleration over the
+  // model's input gain with the buoyancy and the tail that will act over the next period.
   Input at = ctx.achieved;
   at.m0 = channel_step(limits_.m0, ctx.achieved.m0, c.m0, ctx.period);
   if (limits_.delta.used) at.delta = channel_step(limits_.delta, ctx.achieved.delta, u.delta, ctx.period);
   const InputAffineAccel acc = model_.input_affine(x, at);
   const double w = g_.pitch_frequency, zeta = g_.pitch_damping;
   const double theta_dot = std::cos(x[kPhi]) * x[kW2] - std::sin(x[kPhi]) * x[kW3];
-  const double wanted = w * w * wrap_angle(c.theta - x[kTheta]) + 2.0 * zeta * w * (c.q - theta_dot);
+  const double e = wrap_angle(c.theta - x[kTheta]);
+  const double k_i = g_.pitch_integral * zeta * w * w * w;
+  const double wanted = w * w * e + 2.0 * zeta * w * (c.q - theta_dot) + k_i * sigma_;
   const double b = acc.B(4, 1);
-  const double rest = acc.drift[4] + acc.B(4, 0) * at.m0 + acc.B(4, 2) * at.delta + acc.B(4, 3) * at.delta * at.delta;
-  u.rp1 = std::abs(b) > 1e-12 ? (wanted - rest) / b : ctx.achieved.rp1;
-  return bounded_command(u, ctx.achieved, limits_);
+  u.rp1 = std::abs(b) > 1e-12 ? c.rp1 + wanted / b : c.rp1;
+  const Input cmd = bounded_command(u, ctx.achieved, limits_);
+  // The integral holds while the movable mass is held at a range limit (no wind-up).
+  if (cmd.rp1 == u.rp1 && std::isfinite(e)) sigma_ += e * ctx.period;
+  if (!std::isfinite(sigma_)) sigma_ = 0.0;
+  return cmd;
 }
 
 }  // namespace glidetrack

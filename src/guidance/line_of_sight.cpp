@@ -15,8 +15,9 @@ double projection(double theta_hat, double tau, double M, double eps) {
   return (1.0 - c) * tau;
 }
 
-AdaptiveLos::AdaptiveLos(const LosGains& gains, double alpha0_descending, double alpha0_climbing)
-    : g_(gains), alpha0_{alpha0_descending, alpha0_climbing} {
+AdaptiveLos::AdaptiveLos(const LosGains& gains, double alpha0_descending, double alpha0_climbing,
+                         const GlideBounds& bounds)
+    : g_(gains), bounds_(bounds), alpha0_{alpha0_descending, alpha0_climbing} {
   reset();
 }
 
@@ -33,7 +34,7 @@ LosCommand AdaptiveLos::update(const PathErrors& e, double dt) {
   const double flight_path = e.pi_v + std::atan(z / g_.delta_v);
   const int sense = c.sense = sense_.update(flight_path, g_.inflection_margin);
   c.psi = wrap_angle(e.pi_h - beta_hat_ - std::atan(y / g_.delta_h));
-  c.theta = flight_path + alpha_hat_[sense];
+  c.theta = bounds_.bound(flight_path, sense) + alpha_hat_[sense];
   const double M = g_.max_estimate, eps = g_.margin;
   beta_hat_ += dt * g_.gamma_h * g_.delta_h / std::hypot(g_.delta_h, y) * projection(beta_hat_, y, M, eps);
   double& a = alpha_hat_[sense];
@@ -41,7 +42,7 @@ LosCommand AdaptiveLos::update(const PathErrors& e, double dt) {
   return c;
 }
 
-IntegralLos::IntegralLos(const LosGains& gains) : g_(gains) {}
+IntegralLos::IntegralLos(const LosGains& gains, const GlideBounds& bounds) : g_(gains), bounds_(bounds) {}
 
 void IntegralLos::reset() {
   y_int_ = z_int_[0] = z_int_[1] = 0.0;
@@ -57,7 +58,7 @@ LosCommand IntegralLos::update(const PathErrors& e, double dt) {
   c.sense = sense;
   const double ya = y + k * y_int_, za = z + k * zi;
   c.psi = wrap_angle(e.pi_h - std::atan(ya / Dh));
-  c.theta = e.pi_v + std::atan(za / Dv);
+  c.theta = bounds_.bound(e.pi_v + std::atan(za / Dv), sense);
   y_int_ += dt * Dh * y / (Dh * Dh + ya * ya);
   zi += dt * Dv * z / (Dv * Dv + za * za);
   return c;

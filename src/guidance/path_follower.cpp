@@ -25,6 +25,10 @@ const char* to_string(GuidanceLaw law) {
 
 namespace {
 
+constexpr double kGlideAlphaMax = 0.6;            // [rad]: the steady-glide solver's search range
+constexpr double kGlideFoldMargin = 0.3;          // glides stay this share steeper than the shallowest
+constexpr double kSteepestGlide = 1.1344640137963142;  // 65 degrees
+
 SteadyGlide glide_or_throw(const GliderModel& model, double glide_angle, double speed, const ActuatorLimits& limits,
                            const std::string& where) {
   const SteadyGlideResult r = inverse_steady_glide(model, glide_angle, speed);
@@ -38,6 +42,13 @@ SteadyGlide glide_or_throw(const GliderModel& model, double glide_angle, double 
 }
 
 }  // namespace
+
+GlideBounds glide_bounds(const GliderModel& model) {
+  GlideBounds b;
+  b.shallowest = (1.0 + kGlideFoldMargin) * shallowest_glide_angle(model.params().hydro, kGlideAlphaMax);
+  b.steepest = kSteepestGlide;
+  return b;
+}
 
 GlideSchedule::GlideSchedule(const GliderModel& model, const MissionPath& path, const ActuatorLimits& limits)
     : path_(&path) {
@@ -85,8 +96,9 @@ PathFollower::PathFollower(const GliderModel& model, const MissionPath& path, co
       limits_(limits),
       glides_(model, path, limits),
       tracker_(path),
-      alos_(config.los, glides_.descending().alpha, glides_.climbing().alpha),
-      ilos_(config.los),
+      bounds_(glide_bounds(model)),
+      alos_(config.los, glides_.descending().alpha, glides_.climbing().alpha, bounds_),
+      ilos_(config.los, bounds_),
       psi_filter_(config.filter),
       theta_filter_(config.filter) {
   if (const std::string problem = check_params(config_.los); !problem.empty())
@@ -138,8 +150,9 @@ Input PathFollower::course_law(const Vector12& x, const PathErrors& e, const Con
   // steady glide's (the model's where the glider is slower than half its glide, through an
   // inflection: there alpha swings through large angles and would feed back into the pitch).
   const double Dv = g.delta_v, ze = e.vertical * std::cos(e.pi_v);
-  const double gamma_d = e.pi_v + std::atan(ze / Dv);
-  const int sense = sense_.update(gamma_d, g.inflection_margin);
+  const double gamma_los = e.pi_v + std::atan(ze / Dv);
+  const int sense = sense_.update(gamma_los, g.inflection_margin);
+  const double gamma_d = bounds_.bound(gamma_los, sense);
   const SteadyGlide& glide = glides_.at(e.leg, sense);
   const double alpha_measured = std::atan2(x[kV3], x[kV1]);
   const double alpha = x.segment<3>(kV1).norm() >= 0.5 * glide.V
@@ -151,8 +164,9 @@ Input PathFollower::course_law(const Vector12& x, const PathErrors& e, const Con
   c.psi = chi_d;
   c.r = yaw_rate;
   c.theta = gamma_d + alpha;
-  c.q = -Dv * ze_dot / (Dv * Dv + ze * ze);
+  c.q = gamma_d == gamma_los ? -Dv * ze_dot / (Dv * Dv + ze * ze) : 0.0;
   c.m0 = glide.m0;
+  c.rp1 = glide.rp1;
   status_.los.sense = sense;
   status_.estimate_h = wrap_angle(chi - x[kPsi]);
   status_.estimate_v = alpha;
@@ -195,6 +209,7 @@ Input PathFollower::compute(const Vector12& x, double t, const ControlContext& c
     c.theta = theta_filter_.angle();
     c.q = theta_filter_.rate();
     c.m0 = glides_.at(e.leg, sense).m0;
+    c.rp1 = glides_.at(e.leg, sense).rp1;
     return autopilot_->compute(x, c, ctx);
   }
   if (!started_) s_ref_ = e.s;

@@ -326,6 +326,17 @@ double spread_of(const CaseDraws& d, const VehicleParameterInfo& info) {
 
 }  // namespace
 
+PlantPerturbation draw_perturbation(const VehicleParams& vehicle, const CaseDraws& d, Rng& rng) {
+  PlantPerturbation p;
+  for (const VehicleParameterInfo& info : identifiable_parameters()) {
+    if (!describes(info, vehicle.mass_model)) continue;
+    const double r = spread_of(d, info);
+    const double factor = 1.0 + r * rng.uniform(-1.0, 1.0);
+    if (r > 0.0) p.scale.emplace_back(info.name, factor);
+  }
+  return p;
+}
+
 BenchmarkCase generate_case(const BenchmarkSpec& spec, Split split, long index) {
   Rng rng = Rng::stream(split_settings(spec, split).seed, static_cast<std::uint64_t>(index));
   const GliderModel model(spec.vehicle);
@@ -385,12 +396,7 @@ BenchmarkCase generate_case(const BenchmarkSpec& spec, Split split, long index) 
   c.run.x0.segment<3>(6) = spec.initial_v_B;
 
   // The plant: every parameter of its group scaled by its own factor.
-  for (const VehicleParameterInfo& info : identifiable_parameters()) {
-    if (!describes(info, spec.vehicle.mass_model)) continue;
-    const double r = spread_of(d, info);
-    const double factor = 1.0 + r * rng.uniform(-1.0, 1.0);
-    if (r > 0.0) c.perturbation.scale.emplace_back(info.name, factor);
-  }
+  c.perturbation = draw_perturbation(spec.vehicle, d, rng);
   c.plant = perturbed(spec.vehicle, c.perturbation);
 
   // A steady, horizontal current in a random direction.

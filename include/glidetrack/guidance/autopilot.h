@@ -4,10 +4,18 @@
 //   - buoyancy: the net buoyancy of the steady glide the path asks for (descending or climbing,
 //     at the mission's glide angle and speed), switched at each inflection: the pump moves only
 //     there, as a field glider's does;
-//   - pitch: the movable mass by feedback linearisation of the pitch row of Eq. (2) (the
-//     model's input-affine accelerations, Eq. 5), asking for
-//       w2_dot = w_theta^2 ssa(theta_d - theta) + 2 zeta_theta w_theta (q_d - theta_dot),
-//     with the buoyancy that will act over the next period;
+//   - pitch: the movable mass about the steady glide's position r_ss (the feed-forward of the
+//     command), moved by the pitch acceleration asked for over the model's pitch acceleration
+//     per metre of mass shift b = d(w2_dot)/d(rp1) (Eq. 5's input gain at the state):
+//       rp1 = r_ss + (w_theta^2 ssa(theta_d - theta) + 2 zeta_theta w_theta (q_d - theta_dot)
+//                     + k_i sigma) / b,   sigma_dot = ssa(theta_d - theta),
+//       k_i = share zeta_theta w_theta^3,
+//     a PID whose gains are set in frequency, the same on every vehicle. The integral takes up
+//     what the steady glide gets wrong of the plant (the third-order loop is Hurwitz for
+//     share < 2) and holds while the mass is at a limit. The model's hydrodynamic moments are
+//     not inverted: far outside the glide (a stall, a pitch past 60 deg at no speed) they are
+//     extrapolated beyond their fit, and an inversion of them held the Miniglider's mass at a
+//     limit, nose up, in a perturbed plant;
 //   - heading: the tail or the rolling mass by a wanted yaw rate
 //       psi_dot_d = r_d + k ssa(psi_d - psi),   k = min(k_psi, V / heading_distance),
 //     held by the steady lateral response (control/turn_steering.h).
@@ -25,6 +33,7 @@ namespace glidetrack {
 struct AutopilotGains {
   double pitch_frequency = 0.5;  ///< w_theta [rad/s]
   double pitch_damping = 1.0;    ///< zeta_theta [1]
+  double pitch_integral = 0.25;  ///< share: k_i = share zeta_theta w_theta^3 [1]
   double k_psi = 0.1;            ///< heading gain [1/s]
   double heading_distance = 5.0; ///< the heading gain is at most V / heading_distance [m]
   double turn_budget = 0.6;      ///< share of the turning actuator's range the wanted yaw rate may use
@@ -41,6 +50,9 @@ struct ParamSchema<AutopilotGains> {
     v.field(number("pitch_frequency", &G::pitch_frequency, "rad/s", positive(),
                    "natural frequency w_theta of the linearised pitch loop"));
     v.field(number("pitch_damping", &G::pitch_damping, "1", positive(), "damping ratio of the pitch loop").optional());
+    v.field(number("pitch_integral", &G::pitch_integral, "1", in_closed_open(0.0, 2.0),
+                   "integral gain of the pitch loop as a share of zeta_theta w_theta^3; below 2 (Hurwitz)")
+                .optional());
     v.field(number("k_psi", &G::k_psi, "1/s", positive(), "heading-error gain of the wanted yaw rate"));
     v.field(number("heading_distance", &G::heading_distance, "m", positive(),
                    "the heading gain is at most V / heading_distance"));
@@ -62,6 +74,7 @@ struct AttitudeCommand {
   double theta = 0.0;  ///< pitch [rad]
   double q = 0.0;      ///< its rate [rad/s]
   double m0 = 0.0;     ///< net buoyancy [kg]
+  double rp1 = 0.0;    ///< feed-forward of the movable mass: the steady glide's [m]
 };
 
 class Autopilot {
@@ -77,13 +90,14 @@ class Autopilot {
   const AutopilotGains& gains() const { return g_; }
 
  private:
-  Input finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx) const;
+  Input finish(const Vector12& x, Input u, const AttitudeCommand& c, const ControlContext& ctx);
   double steer(const Vector12& x, double wanted, const ControlContext& ctx);
 
   const GliderModel& model_;
   ActuatorLimits limits_;
   AutopilotGains g_;
   TurnSteering steer_;
+  double sigma_ = 0.0;  // integral of the pitch error [rad s]
 };
 
 }  // namespace glidetrack

@@ -21,6 +21,10 @@
 // and the same in the vertical plane with z_e, z_int (one per sense of the glide) and
 // theta_ref = pi_v + atan(K_p (z_e + kappa z_int)).
 //
+// For a glider both laws bound the flight path they ask for (pi_v + atan(.)) to the glides the
+// vehicle can hold in that sense (GlideBounds): flatter than its best glide, a glider with its
+// buoyancy set stalls and sinks.
+//
 // Projection (Krstic, Kanellakopoulos and Kokotovic 1995, Eq. E.4; used by Fossen and Aguiar):
 //   Proj(t, tau) = tau                     if |t| <= M or t tau <= 0,
 //                = (1 - c(t)) tau          otherwise,  c(t) = min(1, (t^2 - M^2) / (M_hat^2 - M^2)),
@@ -89,6 +93,19 @@ struct LosCommand {
 /// climbing (the index of the per-sense vertical states).
 inline int glide_sense(double flight_path) { return flight_path > 0.0 ? 1 : 0; }
 
+/// The flight paths a glider can hold: no flatter than its shallowest glide (best L/D, with a
+/// margin) and no steeper than `steepest` [rad], magnitudes. Asked for a flatter one, a glider
+/// with its buoyancy set stalls and sinks instead, which takes it further from the path.
+struct GlideBounds {
+  double shallowest = 0.0;
+  double steepest = 1.5707963267948966;
+  /// fp bounded for the sense (0 descending: [-steepest, -shallowest]; 1 climbing: the mirror).
+  double bound(double fp, int sense) const {
+    if (sense == 0) return fp > -shallowest ? -shallowest : (fp < -steepest ? -steepest : fp);
+    return fp < shallowest ? shallowest : (fp > steepest ? steepest : fp);
+  }
+};
+
 /// The sense of the glide with hysteresis: it changes when the flight path asked for passes
 /// the margin the other way.
 struct GlideSenseSwitch {
@@ -103,7 +120,7 @@ struct GlideSenseSwitch {
 class AdaptiveLos {
  public:
   /// alpha0: the starting angle-of-attack estimate per sense [rad] (descending, climbing).
-  AdaptiveLos(const LosGains& gains, double alpha0_descending, double alpha0_climbing);
+  AdaptiveLos(const LosGains& gains, double alpha0_descending, double alpha0_climbing, const GlideBounds& bounds = {});
   void reset();
   /// The command for errors e, then the estimates advanced over dt [s] (explicit Euler, as MSS).
   LosCommand update(const PathErrors& e, double dt);
@@ -112,6 +129,7 @@ class AdaptiveLos {
 
  private:
   LosGains g_;
+  GlideBounds bounds_;
   double alpha0_[2];
   double beta_hat_ = 0.0;
   double alpha_hat_[2] = {0.0, 0.0};
@@ -120,7 +138,7 @@ class AdaptiveLos {
 
 class IntegralLos {
  public:
-  explicit IntegralLos(const LosGains& gains);
+  explicit IntegralLos(const LosGains& gains, const GlideBounds& bounds = {});
   void reset();
   LosCommand update(const PathErrors& e, double dt);
   double y_int() const { return y_int_; }
@@ -128,6 +146,7 @@ class IntegralLos {
 
  private:
   LosGains g_;
+  GlideBounds bounds_;
   double y_int_ = 0.0;
   double z_int_[2] = {0.0, 0.0};
   GlideSenseSwitch sense_;

@@ -13,7 +13,7 @@
 //    sqrt(Delta_h^2 + y_e^2) - k_chi Delta_h^2 sin^2 z, with the course chi and ground speed U_g
 //    measured over ground (water
 //    velocity plus the current observer's current), not adapted; and in the vertical plane
-//      gamma_d = pi_v + atan(z_e / Delta_v),   theta_d = gamma_d + alpha,
+//      gamma_d = pi_v + atan(z_e / Delta_v) within glide_bounds(),   theta_d = gamma_d + alpha,
 //    alpha the angle of attack of the body velocity (within a band about the steady glide's),
 //    so the flight path relative to the water follows gamma_d at once, through every inflection. The autopilot's buoyancy schedule and
 //    pitch loop fly it; its heading loop holds psi_dot_wanted.
@@ -113,6 +113,10 @@ struct PathFollowerConfig {
   BacksteppingConfig controller;  ///< kPathParameter, kTracking: the inner tracking controller
 };
 
+/// The flight paths the model can hold: no flatter than 1.3 times its shallowest glide (best
+/// L/D), no steeper than 65 deg (the bounds of the recommended design's glide-path scheduling).
+GlideBounds glide_bounds(const GliderModel& model);
+
 /// The steady glides a mission asks of a vehicle: for each leg (and the loiter, index legs()),
 /// descending and climbing. Throws std::invalid_argument naming the leg if a glide does not
 /// exist or needs inputs outside the actuator ranges.
@@ -174,6 +178,7 @@ class PathFollower {
   GlideSchedule glides_;
   MissionTracker tracker_;
   FollowerStatus status_;
+  GlideBounds bounds_;
   // kAlos, kIlos
   AdaptiveLos alos_;
   IntegralLos ilos_;

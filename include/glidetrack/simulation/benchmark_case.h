@@ -13,6 +13,7 @@
 #include "glidetrack/simulation/benchmark_spec.h"
 #include "glidetrack/simulation/plant.h"
 #include "glidetrack/simulation/tracking.h"
+#include "glidetrack/util/random.h"
 
 namespace glidetrack {
 
@@ -31,6 +32,10 @@ struct BenchmarkCase {
   double heading_error = 0.0;  ///< [rad]
   double current_speed = 0.0;  ///< [m/s]
 };
+
+/// The plant of a case: every identifiable parameter of the vehicle scaled by a factor drawn
+/// uniformly in [1 - r, 1 + r] from `rng`, r the spread of its group in `draws`.
+PlantPerturbation draw_perturbation(const VehicleParams& vehicle, const CaseDraws& draws, Rng& rng);
 
 /// Case `index` of a split; the same for given spec, split and index, whatever else runs.
 BenchmarkCase generate_case(const BenchmarkSpec& spec, Split split, long index);
