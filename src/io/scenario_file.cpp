@@ -65,11 +65,15 @@ ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits
   return l;
 }
 
-SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators) {
+namespace {
+
+// The settings of `node`, with the run length `duration` [s] read already from the node
+// `duration_at`, which the messages call `duration_name`.
+SimulationSettings read_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators, double duration,
+                                 const ConfigNode& duration_at, const std::string& duration_name) {
   SimulationSettings s;
   s.limits = vehicle_actuators;
-  for (const char* key : kSettingsKeys) node.has(key);  // known keys of the shared map
-  s.duration = node.get_positive("duration");
+  s.duration = duration;
 
   const ConfigNode integ = node.at("integration");
   if (!integ.is_map()) integ.fail("expected a map {method, step}, got " + integ.describe());
@@ -92,7 +96,8 @@ SimulationSettings read_simulation_settings(const ConfigNode& node, const Actuat
   integ.finish();
   if (s.dt > s.duration) {
     const ConfigNode step = integ.at("step");
-    step.fail("expected a step <= duration = " + significant(s.duration, 6, kInMessage) + " s, got " + step.describe());
+    step.fail("expected a step <= " + duration_name + " = " + significant(s.duration, 6, kInMessage) + " s, got " +
+              step.describe());
   }
 
   const bool has_period = node.has("control_period");
@@ -125,19 +130,17 @@ SimulationSettings read_simulation_settings(const ConfigNode& node, const Actuat
         "expected a control period that is a whole multiple of integration.step = " + significant(s.dt, 6, kInMessage) +
         " s, got a period of " + significant(s.control_period, 6, kInMessage) + " s");
   if (s.control_period > s.duration)
-    ctrl.fail("expected a control period <= duration = " + significant(s.duration, 6, kInMessage) + " s, got " +
-              significant(s.control_period, 6, kInMessage) + " s");
+    ctrl.fail("expected a control period <= " + duration_name + " = " + significant(s.duration, 6, kInMessage) +
+              " s, got " + significant(s.control_period, 6, kInMessage) + " s");
   // The log ends exactly at `duration` only if the run is a whole number of control periods.
   const double periods = s.duration / s.control_period;
   if (!(periods <= kMaxControlPeriods + 0.5))
-    node.at("duration")
-        .fail("expected at most " + significant(kMaxControlPeriods, 6, kInMessage) +
-              " control periods (duration <= " + significant(kMaxControlPeriods * s.control_period, 6, kInMessage) +
-              " s), got " + node.at("duration").describe() + " s");
+    duration_at.fail("expected at most " + significant(kMaxControlPeriods, 6, kInMessage) + " control periods (" +
+                     duration_name + " <= " + significant(kMaxControlPeriods * s.control_period, 6, kInMessage) +
+                     " s), got " + duration_at.describe() + " s");
   if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
-    node.at("duration")
-        .fail("expected a whole number of control periods (" + significant(s.control_period, 6, kInMessage) +
-              " s), got " + node.at("duration").describe() + " s");
+    duration_at.fail("expected a whole number of control periods (" + significant(s.control_period, 6, kInMessage) +
+                     " s), got " + duration_at.describe() + " s");
 
   if (node.has("actuator_limits")) s.limits = read_actuator_limits(node.at("actuator_limits"), vehicle_actuators);
   // Every condition of validate() is checked above at its key; this keeps the two in step.
@@ -147,6 +150,23 @@ SimulationSettings read_simulation_settings(const ConfigNode& node, const Actuat
     node.fail(std::string("expected valid simulation settings, got: ") + e.what());
   }
   return s;
+}
+
+}  // namespace
+
+SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators) {
+  for (const char* key : kSettingsKeys) node.has(key);  // known keys of the shared map
+  const double duration = node.get_positive("duration");
+  return read_settings(node, vehicle_actuators, duration, node.at("duration"), "duration");
+}
+
+SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators,
+                                            const ConfigNode& duration) {
+  for (const char* key : kSettingsKeys)
+    if (std::string(key) != "duration") node.has(key);  // known keys of the shared map
+  const double T = duration.as_double();
+  if (!(T > 0.0)) duration.fail("expected a positive number [s], got " + duration.describe());
+  return read_settings(node, vehicle_actuators, T, duration, duration.path());
 }
 
 std::string input_keys(const ActuatorLimits& actuators) {

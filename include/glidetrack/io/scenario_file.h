@@ -56,6 +56,11 @@ ActuatorLimits read_actuator_limits(const ConfigNode& node, const ActuatorLimits
 /// The control period must be a whole multiple of the step and the duration a whole number
 /// of control periods. Other keys of `node` are left to the caller (and its finish()).
 SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators);
+/// The same for a file whose run length is a key of its own elsewhere (a mission's
+/// `mission.time_limit`): `node` holds the keys above but duration, and `duration` is the node
+/// of the run length [s], at which its checks are reported (by its key path).
+SimulationSettings read_simulation_settings(const ConfigNode& node, const ActuatorLimits& vehicle_actuators,
+                                            const ConfigNode& duration);
 
 /// Reads an `initial_state` map: either
 ///   steady_glide: {m0 [kg], rp1 [m]}, optional position [m] (default [0, 0, 0]), psi [rad] (default 0)
