@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack parameters
-// Prints the reference of every setting of a controller preset, an estimator file and a sensor
-// file, in Markdown, from their declarations (the ParamSchema next to each struct,
+// Prints the reference of every setting of a controller preset, a guidance law, an estimator file
+// and a sensor file, in Markdown, from their declarations (the ParamSchema next to each struct,
 // io/param_schema.h): docs/parameters.md is this output, and tests/cli/test_cli_parameters.cpp
 // fails when the committed page differs from it.
 // Exit code: 0.
@@ -13,6 +13,7 @@
 #include "glidetrack/control/pid.h"
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/estimation/sensor_models.h"
+#include "glidetrack/guidance/path_follower.h"
 #include "glidetrack/io/param_schema.h"
 
 namespace glidetrack::app {
@@ -22,13 +23,14 @@ namespace {
 const char* const kIntroduction =
     "# Parameters\n"
     "\n"
-    "Every setting of a controller preset, an estimator file and a sensor file, as the code declares it.\n"
-    "Each struct that a file configures has its `ParamSchema` next to it (`include/glidetrack/control/*.h`,\n"
-    "`include/glidetrack/estimation/*.h`; the machinery is `io/param_schema.h`), which lists every member\n"
-    "once: its key, unit, range, whether a file must give it, and its meaning. That one declaration drives\n"
-    "the file readers (a missing, unknown or out-of-range key is an error naming the file, the key and the\n"
-    "line), `validate()` and `check()`, the parameter names `glidetrack tune` accepts, the Python attributes\n"
-    "and their docstrings (`gt.BacksteppingConfig.schema()`, `config.by_key()`), and this page.\n"
+    "Every setting of a controller preset, a guidance law, an estimator file and a sensor file, as the code\n"
+    "declares it. Each struct that a file configures has its `ParamSchema` next to it\n"
+    "(`include/glidetrack/control/*.h`, `include/glidetrack/guidance/*.h`, `include/glidetrack/estimation/*.h`;\n"
+    "the machinery is `io/param_schema.h`), which lists every member once: its key, unit, range, whether a file\n"
+    "must give it, and its meaning. That one declaration drives the file readers (a missing, unknown or\n"
+    "out-of-range key is an error naming the file, the key and the line), `validate()` and `check()`, the\n"
+    "parameter names `glidetrack tune` accepts, the Python attributes and their docstrings of the controller,\n"
+    "estimator and sensor settings (`gt.BacksteppingConfig.schema()`, `config.by_key()`), and this page.\n"
     "\n"
     "This page is the output of `glidetrack parameters > docs/parameters.md`; `tests/cli/test_cli_parameters.cpp`\n"
     "fails when it is out of date.\n"
@@ -72,6 +74,13 @@ std::string reference_page() {
   page += table<PidConfig>();
   page +=
       "\nThe units of a loop's gains are its input's per its error's: `yaw` rad/rad, `pitch` m/rad, `depth` kg/m.\n"
+      "\n## Guidance laws\n"
+      "\n"
+      "`config/guidance/*.yaml` (docs/guidance.md, \"Mission files\"): each law is the map `guidance.NAME`, with\n"
+      "the keys below. `law: path_parameter` and `law: tracking` also take `preset`, the name of a backstepping\n"
+      "preset of the controllers file that the top-level key `controllers` names.\n\n";
+  page += table<PathFollowerConfig>();
+  page +=
       "\n## Estimator\n"
       "\n"
       "`config/sensors/estimator.yaml` (`type: paper`) and `config/sensors/estimator_ekf.yaml` "
@@ -87,7 +96,7 @@ std::string reference_page() {
 
 std::function<int()> setup(CLI::App& app) {
   app.add_subcommand("parameters",
-                     "Print the reference of every controller, estimator and sensor setting (docs/parameters.md)");
+                     "Print the reference of every controller, guidance, estimator and sensor setting (docs/parameters.md)");
   return [] {
     std::cout << reference_page();
     return kExitOk;

@@ -8,6 +8,7 @@
 #include "glidetrack/control/pid.h"
 #include "glidetrack/estimation/estimator.h"
 #include "glidetrack/estimation/sensor_models.h"
+#include "glidetrack/guidance/path_follower.h"
 
 using namespace glidetrack::testing_cli;
 
@@ -23,7 +24,8 @@ TEST(CliParameters, TheCommittedReferencePageIsTheCommandsOutput) {
   std::size_t rows = 0;
   for (const auto& table :
        {glidetrack::param_rows<glidetrack::BacksteppingConfig>(), glidetrack::param_rows<glidetrack::PidConfig>(),
-        glidetrack::param_rows<glidetrack::EstimatorParams>(), glidetrack::param_rows<glidetrack::SensorConfig>()})
+        glidetrack::param_rows<glidetrack::PathFollowerConfig>(), glidetrack::param_rows<glidetrack::EstimatorParams>(),
+        glidetrack::param_rows<glidetrack::SensorConfig>()})
     for (const glidetrack::ParamRow& row : table) {
       EXPECT_NE(r.out.find("`" + row.key + "`"), std::string::npos) << row.key;
       ++rows;

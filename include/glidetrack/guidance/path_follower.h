@@ -113,6 +113,43 @@ struct PathFollowerConfig {
   BacksteppingConfig controller;  ///< kPathParameter, kTracking: the inner tracking controller
 };
 
+/// The blocks a law reads, as a guidance file gives them (simulation/mission_file.h): each
+/// block only with the laws that use it, so a block another law would read is an error at its key.
+template <>
+struct ParamSchema<PathFollowerConfig> {
+  static bool uses_los(const PathFollowerConfig& c) { return c.law == GuidanceLaw::kAlos || c.law == GuidanceLaw::kIlos; }
+  static bool uses_autopilot(const PathFollowerConfig& c) { return uses_los(c) || c.law == GuidanceLaw::kBackstepping; }
+  static bool uses_course(const PathFollowerConfig& c) { return c.law == GuidanceLaw::kBackstepping; }
+  static bool uses_speed(const PathFollowerConfig& c) { return c.law == GuidanceLaw::kPathParameter; }
+
+  template <class V>
+  static void visit(V& v) {
+    using namespace param;
+    using C = PathFollowerConfig;
+    v.not_a_parameter(not_a_parameter("name", &C::name, "the law's key in its guidance file"));
+    v.choice(choice("law", &C::law,
+                    {{"alos", GuidanceLaw::kAlos},
+                     {"ilos", GuidanceLaw::kIlos},
+                     {"backstepping", GuidanceLaw::kBackstepping},
+                     {"path_parameter", GuidanceLaw::kPathParameter},
+                     {"tracking", GuidanceLaw::kTracking}},
+                    "guidance law: alos, ilos, backstepping (the project's), path_parameter (the proposed tracking "
+                    "controller on a speed-assigned path point), tracking (the same on a clock)"));
+    v.block(block("los", &C::los, "gains of the line-of-sight law").when(uses_los, "law: alos or ilos"));
+    v.block(block("filter", &C::filter, "reference filter of the commanded heading and pitch")
+                .when(uses_los, "law: alos or ilos"));
+    v.block(block("autopilot", &C::autopilot, "inner loops: buoyancy schedule, pitch and heading")
+                .when(uses_autopilot, "law: alos, ilos or backstepping"));
+    v.block(block("course", &C::course, "gains of the project's backstepping law on the path errors")
+                .when(uses_course, "law: backstepping"));
+    v.block(block("speed", &C::speed, "speed assignment of the path parameter s_d")
+                .when(uses_speed, "law: path_parameter"));
+    v.not_a_parameter(not_a_parameter("controller", &C::controller,
+                                      "law: path_parameter or tracking: the backstepping preset that the key "
+                                      "`preset` names in the file of the key `controllers`"));
+  }
+};
+
 /// The steady glides a mission asks of a vehicle: for each leg (and the loiter, index legs()),
 /// descending and climbing. Throws std::invalid_argument naming the leg if a glide does not
 /// exist or needs inputs outside the actuator ranges.
