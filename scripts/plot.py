@@ -12,6 +12,8 @@ PATH is a log or a directory a command wrote; what it holds decides the figure:
                                                  (plot_identification.py)
   a benchmark directory (`benchmark`,            ratio CDFs and the worst cases' paths
     `benchmark-merge`)                           (plot_benchmark.py)
+  a mission directory (`mission`) or one law's   plan view, depth, cross-track error and inputs
+    log.csv in it                                of every law (plot_mission.py)
   a tracking log (a study run's log.csv,         errors, path and inputs of that run
     a run-robot directory or its log.csv)
   an experiment trial log (trial_<k>/log.csv)    the same, and the velocity observer
@@ -33,6 +35,7 @@ after the runs of the README:
     glidetrack plot out/seawing_spiral --show-limits            # Seawing, with its actuator ranges
     glidetrack plot out/identify --out out/figures
     glidetrack plot out/bench_test --format pdf                 # a tracking benchmark
+    glidetrack plot out/seawing_square                          # a mission, every law
 
 Exit status: 0 figures written; 1 a log cannot be read or lacks columns; 2 bad input (no
 such path, nothing to plot, an unknown trajectory or trial).
@@ -57,8 +60,11 @@ def _header(path):
 
 
 def log_kind(path):
-    """'trial', 'tracking' or 'open_loop' for a CSV log, from its columns."""
+    """'trial', 'tracking', 'mission' or 'open_loop' for a CSV log, from its columns."""
     header = set(_header(path))
+    from plot_mission import MISSION_COLUMNS
+    if all(c in header for c in MISSION_COLUMNS):
+        return "mission"
     if all(c in header for c in EXPERIMENT_COLUMNS):
         return "trial"
     if all(c in header for c in LOG_COLUMNS):
@@ -107,6 +113,8 @@ def classify(path):
     if os.path.isfile(os.path.join(path, "cases.csv")) and (
             info.get("command") in ("benchmark", "benchmark-merge") or os.path.isfile(os.path.join(path, "summary.md"))):
         return "benchmark", path
+    if info.get("command") == "mission":
+        return "mission", path
     if os.path.isfile(os.path.join(path, "shard.json")):
         raise BadInput("%s: one shard of a benchmark; merge the shards first (glidetrack benchmark-merge)" % path)
     if info.get("kind") == "experiment" or _has_logs(path, "experiment"):
@@ -140,6 +148,17 @@ def _run_name(log_path):
 def plot_path(args):
     kind, target = classify(args.path)
     fmt = args.format
+    if kind == "mission":
+        import plot_mission
+        if os.path.isdir(target):
+            print(plot_mission.plot_directory(target, fmt, args.out))
+            return 0
+        out_dir = args.out or os.path.dirname(target) or "."
+        os.makedirs(out_dir, exist_ok=True)
+        law = os.path.basename(os.path.dirname(os.path.abspath(target)))
+        out = os.path.join(out_dir, os.path.splitext(os.path.basename(target))[0] + "." + fmt)
+        print(plot_mission.plot_mission({law: target}, out, title="mission log: %s" % law))
+        return 0
     if kind in ("study", "experiment", "identify", "benchmark"):
         argv = [target, "--format", fmt]
         if args.out:

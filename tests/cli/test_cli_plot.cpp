@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `glidetrack plot` draws whatever a command logged: a study, an experiment study, an
-// identify run, a tracking benchmark, one tracking or trial log, an open-loop log. Every
+// identify run, a tracking benchmark, a mission, one tracking, trial or mission log, an
+// open-loop log. Every
 // example of the docs, of `glidetrack plot --help` and of the figure scripts' --help runs
 // here, on short runs of the README's commands, and writes real figures.
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ std::string with_paths(std::string text) {
 }
 
 // The runs the examples refer to (out/paper_simulation, out/paper_experiment,
-// out/straight_glide, out/seawing_spiral, out/identify), made once, short, in one directory
+// out/straight_glide, out/seawing_spiral, out/identify, out/seawing_square), made once, short, in one directory
 // with scripts/ linked to the sources so that `scripts/plot_study.py ...` examples run as written.
 class PlotFixture : public ::testing::Test {
  protected:
@@ -43,6 +44,9 @@ class PlotFixture : public ::testing::Test {
     bench = std::regex_replace(bench, std::regex("duration: (600|420)\\.0"), "duration: 40.0");
     bench = std::regex_replace(bench, std::regex("cases: 500"), "cases: 4");
     write_text(dir_->file("bench.yaml"), bench);
+    std::string mission = with_paths(read_text(kSource + "/config/missions/seawing_square.yaml"));
+    mission = std::regex_replace(mission, std::regex("time_limit: 20000"), "time_limit: 600");
+    write_text(dir_->file("mission.yaml"), mission);
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"study", dir_->file("sim.yaml"), "--out", "out/paper_simulation", "--no-plots"},
           std::vector<std::string>{"study", dir_->file("exp.yaml"), "--out", "out/paper_experiment", "--no-plots"},
@@ -51,7 +55,9 @@ class PlotFixture : public ::testing::Test {
           std::vector<std::string>{"benchmark", dir_->file("bench.yaml"), "--out", "out/bench_test", "--no-plots",
                                    "--quiet"},
           std::vector<std::string>{"identify", kSource + "/tests/data/identification/quick_synthetic.yaml", "--out",
-                                   "out/identify", "--no-plots"}}) {
+                                   "out/identify", "--no-plots"},
+          std::vector<std::string>{"mission", dir_->file("mission.yaml"), "--out", "out/seawing_square", "--no-plots",
+                                   "--quiet"}}) {
       const CliResult r = run_cli_env("", args, *dir_);
       ASSERT_EQ(r.exit_code, 0) << args[0] << ": " << r.err;
     }
@@ -134,6 +140,8 @@ TEST_F(PlotFixture, EveryKindOfOutputIsPlotted) {
       {"out/straight_glide", {"out/straight_glide/log.png"}},
       {"out/seawing_spiral", {"out/seawing_spiral/log.png"}},  // no tail: the roll of the movable mass
       {"out/bench_test", {"out/bench_test/ratio_cdf.png", "out/bench_test/worst_cases.png"}},
+      {"out/seawing_square", {"out/seawing_square/mission.png"}},  // every law of a mission
+      {"out/seawing_square/ilos/log.csv", {"out/seawing_square/ilos/log.png"}},
       {"out/paper_simulation/linear/pid/log.csv", {"out/paper_simulation/linear/pid/log.png"}},
       {"out/paper_experiment/eq22/baseline/trial_1/log.csv",
        {"out/paper_experiment/eq22/baseline/trial_1/log.png", "out/paper_experiment/eq22/baseline/trial_1/log_velocity.png"}},
@@ -202,7 +210,7 @@ TEST_F(PlotFixture, EveryExampleOfTheDocsAndTheHelpRuns) {
     add(read_text(entry.path().string()), "docs/" + entry.path().filename().string());
   add(run_line(runnable("glidetrack plot --help")).out, "glidetrack plot --help");
   for (const char* script : {"plot.py", "plot_study.py", "plot_experiment.py", "plot_identification.py", "plot_simulate.py",
-                             "plot_benchmark.py"})
+                             "plot_benchmark.py", "plot_mission.py"})
     add(run_line(std::string("/usr/bin/python3 scripts/") + script + " --help").out, std::string(script) + " --help");
   // Then there are examples for each kind, and each one runs and writes its figures
   ASSERT_GE(examples.size(), 12u);
