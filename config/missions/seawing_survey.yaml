@@ -5,7 +5,7 @@
 description: "Seawing: three transects of 2000 m, yo-yo 10-150 m at 30 deg, sheared current, a 30 min loiter"
 vehicle: ../vehicles/seawing.yaml
 guidance: ../guidance/seawing.yaml
-laws: [alos, ilos, backstepping]             # the path followers; tracking and path_parameter: --law
+laws: [alos, ilos, backstepping]             # the path followers; the others: --law tracking
 integration: {method: rk4, step: 0.05}       # [s]
 control_period: 0.1                          # [s]
 start: {x: 0, y: 0, z: 10, psi: 0, speed: 0.2}   # [m], [m], [m], [rad], [m/s]

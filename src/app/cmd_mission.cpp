@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack mission MISSION --out DIR [--law NAME]... [--no-plots] [--quiet] [--max-log-size BYTES]
 // Flies a mission file (config/missions/*.yaml, or a shipped one by name; simulation/mission_file.h)
-// with each of its guidance laws, or those --law names, one after the other. Writes
+// with each of the guidance laws it names, or those of its guidance file that --law names, one
+// after the other. Writes
 // DIR/<law>/log.csv (the columns of mission_log_layout(), one row per control step),
 // DIR/metrics.csv and DIR/metrics.md (simulation/mission_report.h), DIR/run.json with each
 // law's stop reason (mission_complete, completed at the time limit, infeasible, non_finite)
@@ -37,20 +38,22 @@ struct MissionOptions {
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
 };
 
-// The laws --law names, in its order, each a law of the mission; all of them without --law.
+// The laws --law names, in its order, each a law of the guidance file; without --law the laws
+// of the mission file.
 std::vector<PathFollowerConfig> chosen_laws(const MissionFile& mf, const std::vector<std::string>& names) {
   if (names.empty()) return mf.laws;
   std::string known;
-  for (const PathFollowerConfig& c : mf.laws) known += (known.empty() ? "" : ", ") + c.name;
+  for (const PathFollowerConfig& c : mf.guidance_laws) known += (known.empty() ? "" : ", ") + c.name;
   std::vector<PathFollowerConfig> out;
   for (const std::string& n : names) {
     for (const PathFollowerConfig& c : out)
       if (c.name == n) throw CLI::ValidationError("--law", "expected each law once, got '" + n + "' again");
     bool found = false;
-    for (const PathFollowerConfig& c : mf.laws)
+    for (const PathFollowerConfig& c : mf.guidance_laws)
       if (c.name == n) out.push_back(c), found = true;
     if (!found)
-      throw CLI::ValidationError("--law", "expected a law of " + mf.file + " (" + known + "), got '" + n + "'");
+      throw CLI::ValidationError("--law",
+                                 "expected a law of " + mf.guidance_file + " (" + known + "), got '" + n + "'");
   }
   return out;
 }
@@ -224,7 +227,8 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("mission", opt->file, "mission file, or the name of a shipped mission (e.g. seawing_square)")
       ->required();
   cmd->add_option("--out", opt->out, "output directory for the logs, metrics.csv, metrics.md and run.json")->required();
-  cmd->add_option("--law", opt->laws, "a law of the mission to fly (repeat for more; default: every law it names)")
+  cmd->add_option("--law", opt->laws,
+                  "a law of the mission's guidance file to fly (repeat for more; default: the laws the mission names)")
       ->allow_extra_args(false);  // one name per --law, so a positional after it stays one
   cmd->add_flag("--no-plots", opt->no_plots, "Skip the figure");
   add_quiet_flag(cmd, opt->quiet);

@@ -318,7 +318,8 @@ MissionFile read_mission_file(const ConfigNode& root) {
   const ConfigNode guidance = ConfigNode::load_file(f.guidance_file);
   std::vector<std::string> names;
   if (root.has("laws")) names = read_law_names(root.at("laws"), guidance_law_names(guidance), f.guidance_file);
-  f.laws = read_guidance_file(guidance, names, f.sim.limits);
+  f.guidance_laws = read_guidance_file(guidance, {}, f.sim.limits);
+  f.laws = names.empty() ? f.guidance_laws : read_guidance_file(guidance, names, f.sim.limits);
 
   f.x0 = read_start(root.at("start", "a map {x, y, z, psi, speed}"));
   if (root.has("current")) f.current = read_current(root.at("current"), f.sim);
@@ -333,7 +334,7 @@ MissionFile read_mission_file(const ConfigNode& root) {
   } catch (const std::invalid_argument& e) {
     fail_glide(n, e.what());
   }
-  for (const PathFollowerConfig& law : f.laws) {
+  for (const PathFollowerConfig& law : f.guidance_laws) {
     try {
       const PathFollower follower(model, path, law, f.sim.limits);
     } catch (const std::invalid_argument& e) {

@@ -257,6 +257,8 @@ TEST(MissionFile, LawsNamedByTheMissionAreCheckedAtItsKey) {
   ASSERT_EQ(f.laws.size(), 2u);
   EXPECT_EQ(f.laws[0].name, "tracking");
   EXPECT_EQ(f.laws[1].name, "alos");
+  // while every law of the guidance file stays at hand (for --law) and is checked against the mission
+  EXPECT_EQ(f.guidance_laws.size(), 5u);
 }
 
 TEST(MissionReport, MetricsCsvHasOneColumnPerFieldAndOneRowPerLaw) {

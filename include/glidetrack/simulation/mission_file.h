@@ -75,18 +75,19 @@ struct MissionFile {
   std::string description;   ///< optional free text
   std::string vehicle_file;  ///< resolved against the mission file's directory
   VehicleParams vehicle;
-  std::string guidance_file;             ///< resolved likewise
-  std::vector<PathFollowerConfig> laws;  ///< in the order the file's `laws` lists them
-  SimulationSettings sim;                ///< duration: the mission's time limit
-  Vector12 x0 = Vector12::Zero();        ///< start: position [m], heading [rad], body-x speed [m/s]
-  Input u0;                              ///< actuator positions at the start (all 0)
-  CurrentModel current;                  ///< steady, sheared with depth or none
-  Mission mission;                       ///< name: the file's name without .yaml
+  std::string guidance_file;                      ///< resolved likewise
+  std::vector<PathFollowerConfig> laws;           ///< the laws to fly: those `laws` lists, in its order, or every one
+  std::vector<PathFollowerConfig> guidance_laws;  ///< every law of the guidance file, in file order
+  SimulationSettings sim;                         ///< duration: the mission's time limit
+  Vector12 x0 = Vector12::Zero();                 ///< start: position [m], heading [rad], body-x speed [m/s]
+  Input u0;                                       ///< actuator positions at the start (all 0)
+  CurrentModel current;                           ///< steady, sheared with depth or none
+  Mission mission;                                ///< name: the file's name without .yaml
 };
 
 /// Reads a mission file's root map and the files it names, and rejects unknown keys. Every law
-/// is checked against the mission (the glides it asks for exist within the actuator ranges),
-/// so a run cannot fail on its input once it starts.
+/// of the guidance file is checked against the mission (the glides it asks for exist within
+/// the actuator ranges), so a run of any of them cannot fail on its input once it starts.
 MissionFile read_mission_file(const ConfigNode& root);
 
 /// Loads and reads a mission file.
