@@ -4,7 +4,10 @@
 // and every bad value is reported at the key that set it, with its line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -169,6 +172,8 @@ TEST(GuidanceFile, EachBlockIsReadOnlyWithTheLawsThatUseIt) {
   }
 }
 
+namespace {
+
 struct BadMission {
   const char* what;
   int line;              // replaced line of mission_text()
@@ -178,6 +183,26 @@ struct BadMission {
   const char* fragment;  // in the expectation
   int through = 0;       // last replaced line (0: `line` alone)
 };
+
+void PrintTo(const BadMission& c, std::ostream* os) { *os << c.what; }
+
+// "a leg shorter than the switch radius" -> "ALegShorterThanTheSwitchRadius"
+std::string case_name(const ::testing::TestParamInfo<BadMission>& info) {
+  std::string name;
+  bool up = true;
+  for (const char* p = info.param.what; *p; ++p) {
+    const char ch = *p;
+    if (std::isalnum(static_cast<unsigned char>(ch))) {
+      name += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+      up = false;
+    } else {
+      up = true;
+    }
+  }
+  return name;
+}
+
+}  // namespace
 
 class BadMissionFile : public ::testing::TestWithParam<BadMission> {};
 
@@ -237,7 +262,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "unknown key"},
         BadMission{"a current with dopri5", 3, "integration: {method: dopri5, step: 0.05}", "current", 6, "needs rk4"},
         BadMission{"a start above the surface", 5, "start: {x: 0, y: 0, z: -1, psi: 0, speed: 0.2}", "start.z", 5,
-                   ">= 0"}));
+                   ">= 0"}),
+    case_name);
 
 TEST(MissionFile, LawsNamedByTheMissionAreCheckedAtItsKey) {
   // Given a mission that names a law its guidance file lacks, then the error is at laws[1]
