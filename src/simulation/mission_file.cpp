@@ -319,7 +319,10 @@ MissionFile read_mission_file(const ConfigNode& root) {
   std::vector<std::string> names;
   if (root.has("laws")) names = read_law_names(root.at("laws"), guidance_law_names(guidance), f.guidance_file);
   f.guidance_laws = read_guidance_file(guidance, {}, f.sim.limits);
-  f.laws = names.empty() ? f.guidance_laws : read_guidance_file(guidance, names, f.sim.limits);
+  f.laws = names.empty() ? f.guidance_laws : std::vector<PathFollowerConfig>{};
+  for (const std::string& name : names)
+    for (const PathFollowerConfig& c : f.guidance_laws)
+      if (c.name == name) f.laws.push_back(c);
 
   f.x0 = read_start(root.at("start", "a map {x, y, z, psi, speed}"));
   if (root.has("current")) f.current = read_current(root.at("current"), f.sim);
