@@ -176,6 +176,51 @@ PathErrors MissionPath::errors(const Eigen::Vector3d& p, int leg, int laps, doub
   return e;
 }
 
+PathErrors MissionPath::rounded(const Eigen::Vector3d& p, const PathErrors& e, double radius) const {
+  if (!(radius > 0.0) || e.leg >= legs()) return e;
+  const int k = e.leg;
+  // The corner at the end of leg k (waypoint k + 1) and the one at its start (waypoint k).
+  auto corner = [&](int w, double& rho, double& d, double& phi) {
+    if (w <= 0 || w >= legs()) return false;  // the first and the last waypoint have no corner
+    phi = wrap_angle(azimuth_[w] - azimuth_[w - 1]);
+    if (std::abs(phi) < 1e-6) return false;
+    const double half_min = 0.5 * std::min(leg_start_[w] - leg_start_[w - 1], leg_start_[w + 1] - leg_start_[w]);
+    // The arc passes rho (1 / cos(phi / 2) - 1) from the waypoint: within 0.8 of the switch
+    // radius, so that the vehicle on it still reaches the waypoint.
+    rho = std::min(radius, 0.8 * mission_.switch_radius / (1.0 / std::cos(0.5 * std::abs(phi)) - 1.0));
+    d = rho * std::tan(0.5 * std::abs(phi));
+    if (d > half_min) {
+      d = half_min;
+      rho = d / std::tan(0.5 * std::abs(phi));
+    }
+    return true;
+  };
+  const double length_k = leg_start_[k + 1] - leg_start_[k];
+  double rho = 0.0, d = 0.0, phi = 0.0;
+  int w = -1;
+  if (corner(k + 1, rho, d, phi) && e.along > length_k - d) w = k + 1;
+  else if (corner(k, rho, d, phi) && e.along < d) w = k;
+  if (w < 0) return e;
+  // The arc from the point d before waypoint w on leg w - 1 to the point d after it on leg w;
+  // its centre lies rho to the side the path turns.
+  const double a0 = azimuth_[w - 1], side = phi > 0.0 ? 1.0 : -1.0;
+  const Eigen::Vector2d start = mission_.waypoints[w].head<2>() - d * Eigen::Vector2d(std::cos(a0), std::sin(a0));
+  const Eigen::Vector2d centre = start + side * rho * Eigen::Vector2d(-std::sin(a0), std::cos(a0));
+  const Eigen::Vector2d r = p.head<2>() - centre;
+  const double dist = r.norm();
+  if (!(dist > 0.0)) return e;
+  PathErrors out = e;
+  const double bearing = std::atan2(r[1], r[0]);
+  // The tangent turns with the path: to starboard (side > 0) the centre is to starboard.
+  out.pi_h = wrap_angle(bearing + side * 0.5 * kPi);
+  out.cross = side * (rho - dist);
+  out.curvature = side / rho;
+  // Beyond the arc's ends the straight leg is nearer: keep the arc within its angle.
+  const double turned = wrap_angle(out.pi_h - a0) * side;
+  if (turned < 0.0 || turned > std::abs(phi)) return e;
+  return out;
+}
+
 MissionTracker::MissionTracker(const MissionPath& path) : path_(&path) { reset(); }
 
 void MissionTracker::reset() {
@@ -199,12 +244,16 @@ const PathErrors& MissionTracker::update(double t, const Eigen::Vector3d& p) {
   started_ = true;
   last_p_ = p.head<2>();
   errors_ = path.errors(p, leg_, laps_, flown_);
-  if (leg_ == path.legs() && path.has_loiter()) {
-    // Count the laps, so that s (and the yo-yo along it) runs on round the circle.
-    const double lap = 2.0 * 3.14159265358979323846 * m.loiter_radius;
+  // On the loiter circle, count the laps so that s runs on round it, continuous with the last
+  // leg's: a vehicle that switches within the radius before the last waypoint is a little
+  // short of the circle's start, on lap -1.
+  auto count_laps = [&] {
+    if (!(leg_ == path.legs() && path.has_loiter())) return;
+    const double lap = 2.0 * kPi * m.loiter_radius;
     if (errors_.s < s_last_ - 0.5 * lap) errors_ = path.errors(p, leg_, ++laps_, flown_);
-    else if (errors_.s > s_last_ + 0.5 * lap && laps_ > 0) errors_ = path.errors(p, leg_, --laps_, flown_);
-  }
+    else if (errors_.s > s_last_ + 0.5 * lap) errors_ = path.errors(p, leg_, --laps_, flown_);
+  };
+  count_laps();
   if (leg_ < path.legs()) {
     const int next = leg_ + 1;
     const double d = (p.head<2>() - m.waypoints[next].head<2>()).norm();
@@ -220,6 +269,7 @@ const PathErrors& MissionTracker::update(double t, const Eigen::Vector3d& p) {
         done_ = !path.has_loiter() || m.loiter_duration <= 0.0;
       }
       errors_ = path.errors(p, leg_, laps_, flown_);
+      count_laps();
     }
   } else if (!done_ && t - t_last_ >= m.loiter_duration) {
     done_ = true;

@@ -129,8 +129,10 @@ void PathFollower::reset(const Vector12& x0) {
   sense_ = GlideSenseSwitch{};
 }
 
-Input PathFollower::course_law(const Vector12& x, const PathErrors& e, const ControlContext& ctx) {
+Input PathFollower::course_law(const Vector12& x, const PathErrors& straight, const ControlContext& ctx) {
   const CourseGains& g = config_.course;
+  // The horizontal errors on the path with rounded corners; the vertical ones are the path's.
+  const PathErrors e = path_.rounded(x.head<3>(), straight, g.turn_radius);
   observe_current(g.current_time_constant, g.current_max, x, ctx.period, current_);
   const Eigen::Vector3d v_I = rotation_ib(x[kPhi], x[kTheta], x[kPsi]) * x.segment<3>(kV1);
   const Eigen::Vector2d ground = v_I.head<2>() + current_.current;

@@ -18,7 +18,8 @@ namespace {
 const char* const kFamilyNames[kReferenceFamilies] = {"straight",     "yoyo",    "sawtooth", "helix", "waypoints",
                                                       "figure_eight", "ellipse", "dive"};
 
-// A pair [min, max] of glide-angle magnitudes in degrees at `key`, read into radians.
+}  // namespace
+
 void read_angle_range(const ConfigNode& ref, const std::string& key, double& lo, double& hi) {
   const std::vector<double> v = ref.get_vector(key, 2);
   if (!(v[0] > 0.0 && v[0] < v[1] && v[1] < 80.0))
@@ -27,7 +28,33 @@ void read_angle_range(const ConfigNode& ref, const std::string& key, double& lo,
   hi = v[1] * kRadPerDeg;
 }
 
-}  // namespace
+void read_splits(const ConfigNode& splits, SplitSettings& train, SplitSettings& test) {
+  splits.allow_keys({"train", "test"});
+  for (Split sp : {Split::kTrain, Split::kTest}) {
+    const ConfigNode n = splits.at(to_string(sp));
+    n.allow_keys({"seed", "cases"});
+    SplitSettings& st = sp == Split::kTrain ? train : test;
+    st.seed = static_cast<std::uint64_t>(n.get_int("seed", 0, std::numeric_limits<long>::max()));
+    st.cases = n.get_int("cases", 1, kMaxBenchmarkCases);
+    n.finish();
+  }
+  if (train.seed == test.seed)
+    splits.at("test").at("seed").fail("expected a seed other than the train split's (" + std::to_string(train.seed) +
+                                      "), so that the splits are disjoint");
+  splits.finish();
+}
+
+void read_plant_spreads(const ConfigNode& pert, CaseDraws& d, const VehicleParams& vehicle) {
+  pert.allow_keys({"hydrodynamics", "masses", "inertias", "m_w", "r_w3"});
+  d.hydrodynamics = pert.get_double("hydrodynamics", 0.0, 0.9);
+  d.masses = pert.get_double("masses", 0.0, 0.9);
+  d.inertias = pert.get_double("inertias", 0.0, 0.9);
+  d.m_w = pert.get_double("m_w", 0.0, 0.9);
+  if (d.m_w > 0.0 && vehicle.mass_model == MassModel::kRigidBody)
+    pert.at("m_w").fail("expected 0: a rigid-body vehicle has no m_w (its masses are where they are)");
+  d.r_w3 = pert.get_double("r_w3", 0.0, 0.9);
+  pert.finish();
+}
 
 const char* to_string(ReferenceFamily family) { return kFamilyNames[static_cast<int>(family)]; }
 
@@ -95,20 +122,7 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
     if (s.baselines.empty()) b.fail("expected at least one controller name, got an empty sequence");
   }
 
-  const ConfigNode splits = root.at("splits");
-  splits.allow_keys({"train", "test"});
-  for (Split sp : {Split::kTrain, Split::kTest}) {
-    const ConfigNode n = splits.at(to_string(sp));
-    n.allow_keys({"seed", "cases"});
-    SplitSettings& st = sp == Split::kTrain ? s.train : s.test;
-    st.seed = static_cast<std::uint64_t>(n.get_int("seed", 0, std::numeric_limits<long>::max()));
-    st.cases = n.get_int("cases", 1, kMaxBenchmarkCases);
-    n.finish();
-  }
-  if (s.train.seed == s.test.seed)
-    splits.at("test").at("seed").fail("expected a seed other than the train split's (" + std::to_string(s.train.seed) +
-                                      "), so that the splits are disjoint");
-  splits.finish();
+  read_splits(root.at("splits"), s.train, s.test);
 
   const ConfigNode fam = root.at("families");
   std::vector<std::string> fam_keys(kFamilyNames, kFamilyNames + kReferenceFamilies);
@@ -166,16 +180,7 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
   d.depth_offset = start.get_non_negative("depth_offset");
   d.heading_error = start.get_double("heading_error", 0.0, kPi);
   start.finish();
-  const ConfigNode pert = root.at("perturbation");
-  pert.allow_keys({"hydrodynamics", "masses", "inertias", "m_w", "r_w3"});
-  d.hydrodynamics = pert.get_double("hydrodynamics", 0.0, 0.9);
-  d.masses = pert.get_double("masses", 0.0, 0.9);
-  d.inertias = pert.get_double("inertias", 0.0, 0.9);
-  d.m_w = pert.get_double("m_w", 0.0, 0.9);
-  if (d.m_w > 0.0 && s.vehicle.mass_model == MassModel::kRigidBody)
-    pert.at("m_w").fail("expected 0: a rigid-body vehicle has no m_w (its masses are where they are)");
-  d.r_w3 = pert.get_double("r_w3", 0.0, 0.9);
-  pert.finish();
+  read_plant_spreads(root.at("perturbation"), d, s.vehicle);
   const ConfigNode cur = root.at("current");
   cur.allow_keys({"probability", "speed"});
   d.current_probability = cur.get_double("probability", 0.0, 1.0);

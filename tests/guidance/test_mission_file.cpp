@@ -79,18 +79,22 @@ TEST(MissionFile, EveryShippedMissionAndGuidanceFileReads) {
   // and every guidance file reads all its laws, in file order
   for (const std::string& path : yaml_files("guidance")) {
     SCOPED_TRACE(path);
-    const std::string vehicle = std::filesystem::path(path).stem().string();
+    // config/guidance/<vehicle>.yaml, or <vehicle>_<what>.yaml (seawing_ablations.yaml)
+    const std::string stem = std::filesystem::path(path).stem().string();
+    const std::string vehicle = stem.substr(0, stem.find('_'));
     const VehicleParams vp = load_vehicle_file(kSource + "/config/vehicles/" + vehicle + ".yaml");
     const std::vector<PathFollowerConfig> laws = read_guidance_file(ConfigNode::load_file(path), {}, vp.actuators);
-    ASSERT_EQ(laws.size(), 5u);
+    ASSERT_FALSE(laws.empty());
     EXPECT_EQ(laws[0].name, "alos");
+    if (stem != vehicle) continue;  // an ablation file holds the laws it compares
+    ASSERT_EQ(laws.size(), 5u);
     EXPECT_EQ(laws[4].name, "tracking");
     EXPECT_EQ(laws[4].law, GuidanceLaw::kTracking);
   }
 }
 
-TEST(MissionFile, TheShippedSquaresAreTheMissionsOfTheExample) {
-  // Given the square of the Miniglider and Seawing's (examples/mission_compare.cpp, L = 1 m and 20 m)
+TEST(MissionFile, TheShippedSquaresAreThreeLegsRoundASquare) {
+  // Given the square of the Miniglider and Seawing's (examples/mission_compare.cpp flies them, L = 1 m and 20 m)
   for (const auto& [name, L] : {std::pair<std::string, double>{"miniglider", 1.0}, {"seawing", 20.0}}) {
     SCOPED_TRACE(name);
     const MissionFile f = load_mission_file(kSource + "/config/missions/" + name + "_square.yaml");
@@ -107,16 +111,8 @@ TEST(MissionFile, TheShippedSquaresAreTheMissionsOfTheExample) {
     EXPECT_EQ(f.current.mean, Eigen::Vector3d(0, L == 1.0 ? 0.01 : 0.1, 0));
     EXPECT_EQ(f.sim.dt, 0.05);
     EXPECT_EQ(f.sim.control_period, 0.1);
-    // and the laws carry the example's gains in units of L
+    // and every law of the guidance file flies it
     ASSERT_EQ(f.laws.size(), 5u);
-    const PathFollowerConfig& alos = law(f, "alos");
-    EXPECT_EQ(alos.los.delta_h, L);
-    EXPECT_DOUBLE_EQ(alos.los.gamma_h, 0.02 / L);
-    EXPECT_EQ(alos.autopilot.pitch_frequency, 0.3);
-    EXPECT_DOUBLE_EQ(alos.autopilot.heading_distance, 0.65 * L);
-    EXPECT_EQ(alos.autopilot.turn_filter, 5.0);
-    EXPECT_EQ(law(f, "backstepping").course.delta_v, L);
-    EXPECT_DOUBLE_EQ(law(f, "path_parameter").speed.distance, 0.5 * L);
     EXPECT_EQ(law(f, "tracking").controller.name, "recommended");
   }
 }

@@ -13,6 +13,7 @@
 #include "glidetrack/guidance/mission.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/kinematics.h"
+#include "glidetrack/simulation/mission_file.h"
 #include "glidetrack/simulation/mission_run.h"
 #include "glidetrack/util/constants.h"
 
@@ -50,20 +51,10 @@ Vehicle vehicle(const std::string& name) {
   return v;
 }
 
+// The law of the vehicle's shipped guidance file (config/guidance/).
 PathFollowerConfig law_config(const Vehicle& v, GuidanceLaw law) {
-  PathFollowerConfig c;
-  c.name = to_string(law);
-  c.law = law;
-  c.los.delta_h = c.los.delta_v = v.length;
-  c.los.gamma_h = c.los.gamma_v = 0.02 / v.length;
-  c.autopilot.pitch_frequency = 0.3;
-  c.autopilot.k_psi = 0.075;
-  c.autopilot.heading_distance = 0.65 * v.length;
-  c.autopilot.turn_filter = 5.0;
-  c.speed.distance = 0.5 * v.length;
-  c.course.delta_h = c.course.delta_v = v.length;
-  c.controller = v.preset;
-  return c;
+  const ConfigNode root = ConfigNode::load_file(kSource + "/config/guidance/" + v.name + ".yaml");
+  return read_guidance_file(root, {to_string(law)}, v.params.actuators).front();
 }
 
 // What the last quarter of a straight-leg run shows.
@@ -181,6 +172,43 @@ TEST(MissionPath, ErrorsSwitchingAndTheYoyoFollowTheirDefinitions) {
   tr.update(3.0, {130.0, 101.0, 5.0});
   EXPECT_EQ(tr.leg(), 2);
   EXPECT_EQ(tr.passed(), 1);
+  EXPECT_TRUE(tr.done());
+}
+
+TEST(MissionPath, TheLoiterContinuesTheLastLegsPathDistance) {
+  Mission m;
+  m.waypoints = {{0, 0, 0}, {100, 0, 0}};
+  m.depth_min = 5.0;
+  m.depth_max = 25.0;
+  m.glide_angle = 0.5;
+  m.speed = 0.3;
+  m.switch_radius = 10.0;
+  m.loiter_radius = 20.0;
+  m.loiter_duration = 100.0;
+  m.time_limit = 1000.0;
+  const MissionPath path(m, 5.0);
+  MissionTracker tr(path);
+  // The vehicle switches to the loiter 5 m short of the last waypoint, then flies round the
+  // circle (centre 20 m to starboard) for more than a lap.
+  double s_last = tr.update(0.0, {90.0, 0.0, 5.0}).s;
+  tr.update(1.0, {95.0, 0.0, 5.0});
+  ASSERT_EQ(tr.leg(), path.legs());
+  EXPECT_NEAR(tr.errors().s, 95.0, 0.5);
+  s_last = tr.errors().s;
+  const Eigen::Vector2d c = path.loiter_centre();
+  for (int i = 1; i <= 90; ++i) {
+    const double a = -0.5 * kPi + 0.1 * i;  // from the circle's start, turning to starboard
+    const PathErrors& e = tr.update(1.0 + i, {c[0] + 20.0 * std::cos(a), c[1] + 20.0 * std::sin(a), 5.0});
+    if (i == 1)
+      EXPECT_NEAR(e.s, path.length() + 2.0, 1e-9);  // 0.1 rad round the circle from its start
+    else
+      EXPECT_NEAR(e.s - s_last, 2.0, 1e-9) << i;  // 0.1 rad of a 20 m circle each step
+    EXPECT_NEAR(e.cross, 0.0, 1e-9);
+    s_last = e.s;
+  }
+  EXPECT_GT(s_last, path.length() + 2.0 * kPi * 20.0);
+  EXPECT_FALSE(tr.done());
+  tr.update(101.5, {c[0], c[1] - 20.0, 5.0});
   EXPECT_TRUE(tr.done());
 }
 

@@ -104,9 +104,17 @@ class MissionPath {
   /// stands at path distance s_vehicle: s for 3-D waypoints, flown + (s - s_vehicle) for a yo-yo.
   double profile(double s, double flown, double s_vehicle) const;
   /// Errors of position p [m, NED] relative to leg `leg` (0..legs()-1) or, for leg == legs(),
-  /// the loiter circle on its lap `laps` (0 first), or without a loiter the last leg extended;
+  /// the loiter circle on its lap `laps` (0 first; -1 just short of its start), or without a
+  /// loiter the last leg extended;
   /// `flown` [m] is the horizontal distance flown so far (the yo-yo's profile distance).
   PathErrors errors(const Eigen::Vector3d& p, int leg, int laps = 0, double flown = 0.0) const;
+  /// The errors e (of the active leg) taken instead on the path with each corner rounded by an
+  /// arc of radius `radius` [m] tangent to both legs (shrunk where the legs are too short for
+  /// it, and to pass within 0.8 of the switch radius from the waypoint, so that a vehicle on
+  /// it still reaches the waypoint): a law that turns on that arc starts its turn before the
+  /// corner, so it does not overshoot the next leg by its turning radius. Only the horizontal errors change (cross,
+  /// pi_h, curvature); the metrics keep the straight legs. radius <= 0 returns e.
+  PathErrors rounded(const Eigen::Vector3d& p, const PathErrors& e, double radius) const;
   /// Centre of the loiter circle [m, NED].
   const Eigen::Vector2d& loiter_centre() const { return centre_; }
 

@@ -62,6 +62,7 @@ struct CourseGains {
   double current_max = 1.0;             ///< bound on the observed current [m/s]
   double inflection_margin = 0.0872665; ///< hysteresis of the glide's sense [rad], as LosGains
   double alpha_band = 0.0523599;        ///< the angle of attack used stays this near the steady glide's [rad]
+  double turn_radius = 0.0;             ///< corners are flown on arcs of this radius [m]; 0: none
 };
 
 template <>
@@ -82,6 +83,9 @@ struct ParamSchema<CourseGains> {
                 .optional());
     v.field(number("alpha_band", &G::alpha_band, "rad", non_negative(),
                    "the measured angle of attack is used within this band about the steady glide's")
+                .optional());
+    v.field(number("turn_radius", &G::turn_radius, "m", non_negative(),
+                   "the law flies each corner on an arc of this radius tangent to both legs; 0: none")
                 .optional());
   }
 };

@@ -87,6 +87,15 @@ struct BenchmarkSpec {
   int worst_cases = 3;               ///< worst feasible cases per controller whose paths are drawn
 };
 
+/// The `splits` map {train: {seed, cases}, test: {seed, cases}} of a benchmark file, seeds
+/// distinct; ConfigError at the offending key.
+void read_splits(const ConfigNode& splits, SplitSettings& train, SplitSettings& test);
+/// A `perturbation` map {hydrodynamics, masses, inertias, m_w, r_w3} of spreads in [0, 0.9]
+/// into `draws` (m_w 0 for a rigid body).
+void read_plant_spreads(const ConfigNode& perturbation, CaseDraws& draws, const VehicleParams& vehicle);
+/// A pair [min, max] of glide-angle magnitudes in degrees at `key` of `node`, read into radians.
+void read_angle_range(const ConfigNode& node, const std::string& key, double& lo, double& hi);
+
 /// Reads a benchmark file (config/benchmarks/*.yaml, kind: benchmark). ConfigError naming the
 /// file, key path and line for any bad value.
 BenchmarkSpec read_benchmark(const ConfigNode& root);

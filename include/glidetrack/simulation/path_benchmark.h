@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "glidetrack/guidance/path_follower.h"
+#include "glidetrack/io/config_reader.h"
 #include "glidetrack/loop/simulation_settings.h"
 #include "glidetrack/model/vehicle_params.h"
 #include "glidetrack/simulation/benchmark_spec.h"
@@ -62,6 +63,10 @@ struct PathBenchmarkSpec {
   MissionDraws missions;
   CaseDraws plant;  ///< the spreads of the plant's parameters (only those fields are used)
 };
+
+/// Reads a path benchmark file (config/benchmarks/paths_*.yaml, kind: path_benchmark,
+/// docs/guidance.md); ConfigError naming the file, key path and line for any bad value.
+PathBenchmarkSpec read_path_benchmark(const ConfigNode& root);
 
 /// The current bands of the report.
 enum class CurrentBand { kWeak, kModerate, kStrong };
@@ -112,7 +117,11 @@ struct PathLawSummary {
   double p90_ratio = 0.0;
   double better_share = 0.0;       ///< share of cases with a lower RMS cross-track than the baseline
   long reached = 0, baseline_reached = 0;  ///< waypoints reached, summed
-  double pump = 0.0, baseline_pump = 0.0;  ///< pump travel summed [kg]
+  /// Pump travel summed over the cases both this law and the baseline completed [kg].
+  double pump = 0.0, baseline_pump = 0.0;
+  /// Turning-actuator travel (tail or rolling mass) over the same cases [rad].
+  double turn = 0.0, baseline_turn = 0.0;
+  long both_completed = 0;
   long non_finite = 0, euler_limit = 0, infeasible_flown = 0, completed = 0;
 };
 
@@ -120,8 +129,13 @@ struct PathLawSummary {
 std::vector<PathLawSummary> summarise(const PathBenchmarkSpec& spec, const std::vector<PathCaseResult>& results,
                                       int band = -1);
 
-/// cases.csv: one row per case and law, every metric.
+/// cases.csv: one row per case and law, every metric, the law, band and end also as numeric
+/// codes (law_index, band_code, reason_code), so that read_path_cases() reads it back exactly.
 std::string path_cases_csv(const PathBenchmarkSpec& spec, const std::vector<PathCaseResult>& results);
+/// The results of a cases.csv written by path_cases_csv() for `spec` and `split` (a shard's, or
+/// a whole split's), in case order. CsvError or ConfigError naming the file, row and column for
+/// a bad value, a law index out of range or a case with the wrong number of laws.
+std::vector<PathCaseResult> read_path_cases(const std::string& path, const PathBenchmarkSpec& spec, Split split);
 /// report.md: the summaries overall and per band.
 std::string path_report_md(const PathBenchmarkSpec& spec, Split split, const std::vector<PathCaseResult>& results);
 
