@@ -131,16 +131,21 @@ PathBenchmarkSpec read_path_benchmark(const ConfigNode& root) {
   // Every glide the draws can ask for exists for the model within the actuator ranges: the
   // corners of the speed and angle ranges, descending and climbing.
   const GliderModel model(s.vehicle);
+  auto problem = [&](double V, double g, double sense) {
+    const SteadyGlideResult r = inverse_steady_glide(model, sense * g, V);
+    return r ? check_within_limits(*r.glide, s.sim.limits) : r.reason;
+  };
   for (double V : {d.speed_min, d.speed_max})
     for (double g : {d.glide_min, d.glide_max})
       for (double sense : {-1.0, 1.0}) {
-        const SteadyGlideResult r = inverse_steady_glide(model, sense * g, V);
-        std::string why = r ? check_within_limits(*r.glide, s.sim.limits) : r.reason;
-        if (!why.empty())
-          m.at(V == d.speed_min && g == d.glide_min ? "glide_angle" : "speed")
-              .fail("expected glides the vehicle holds: the " + std::string(sense < 0 ? "descending" : "climbing") +
-                    " glide at " + significant(g / kRadPerDeg, 4, kInMessage) + " deg and " +
-                    significant(V, 4, kInMessage) + " m/s: " + why);
+        const std::string why = problem(V, g, sense);
+        if (why.empty()) continue;
+        // The angle is to blame if the other end of the speed range cannot fly it either.
+        const double other = V == d.speed_min ? d.speed_max : d.speed_min;
+        m.at(problem(other, g, sense).empty() ? "speed" : "glide_angle")
+            .fail("expected glides the vehicle holds: the " + std::string(sense < 0 ? "descending" : "climbing") +
+                  " glide at " + significant(g / kRadPerDeg, 4, kInMessage) + " deg and " +
+                  significant(V, 4, kInMessage) + " m/s: " + why);
       }
   root.finish();
   return s;
