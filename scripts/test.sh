@@ -9,7 +9,7 @@
 #   4. the aarch64 cross build with its tests under qemu-user (scripts/cross_aarch64.sh), and
 #      the end-to-end robot tests 5 times under load there too.
 # The sanitized run (step 3) covers every test of the native suite except: the study-level
-# tests, which fly whole studies (PaperStudy.*, SeawingBenchmark.*, StraightLeg.*, PathBenchmark.* and example.mission_compare
+# tests, which fly whole studies (PaperStudy.*, SeawingBenchmark.*, StraightLeg.*, PathBenchmark.*, CliPathBenchmark.* and example.mission_compare
 # (whole missions), SeawingIdentification.Recovers...,
 # ExperimentStudy.BacksteppingBeatsPid...,
 # ErrorBudget.TheOutputFeedbackLoopMeetsItsTargets, IdentifyCli.SyntheticStudy...,
@@ -38,12 +38,12 @@ if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
 fi
 if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
   GLIDETRACK_TEST_PROPERTY_STATES="${GLIDETRACK_TEST_PROPERTY_STATES:-10000}" \
-  SANITIZE_TEST_EXCLUDE="${SANITIZE_TEST_EXCLUDE:-PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|Plant\.FliesEveryRunOfThePaperStudy|PlotFixture\.}" \
+  SANITIZE_TEST_EXCLUDE="${SANITIZE_TEST_EXCLUDE:-PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|CliPathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|Plant\.FliesEveryRunOfThePaperStudy|PlotFixture\.}" \
     bash scripts/sanitize.sh
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
   GLIDETRACK_TEST_PROPERTY_STATES="${GLIDETRACK_TEST_PROPERTY_STATES:-10000}" \
-  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.}" \
+  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|CliPathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.}" \
     bash scripts/cross_aarch64.sh
   if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
     E2E_TARGETS=qemu bash scripts/e2e_under_load.sh
