@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Runs that stop early: SIGINT/SIGTERM end simulate, study, identify and benchmark with every
-// log row complete, run.json saying stop_reason "interrupted", and exit 128 + the signal; a log that
-// cannot be written (file-size limit, as on a full disk) ends the run with exit 1, the log
-// valid to its last complete row and stop_reason "write_error".
+// Runs that stop early: SIGINT/SIGTERM end simulate, study, identify, benchmark, path-benchmark
+// and mission with every log row complete, run.json saying stop_reason "interrupted", and exit
+// 128 + the signal; a log that cannot be written (file-size limit, as on a full disk) ends the
+// run with exit 1, the log valid to its last complete row and stop_reason "write_error".
 //
 // Timing is used only to wait until a run is under way and as a hang guard: the verdicts are
 // the exit code, the files and their contents.
@@ -226,4 +226,34 @@ TEST(CliStop, SigintEndsABenchmarkWithRunJsonAndNoPartialReport) {
   EXPECT_NE(info.find("summary.md and cases.csv not written"), std::string::npos) << info;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/summary.md")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/cases.csv")));
+}
+
+TEST(CliStop, SigtermEndsAPathBenchmarkWithRunJsonAndNoPartialReport) {
+  TempDir dir;
+  Cli cli({"path-benchmark", kSource + "/config/benchmarks/paths_miniglider.yaml", "--out", "out", "--threads", "2"},
+          dir.path());
+  // Under way: the 60 missions of the test split take tens of seconds.
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(60.0 * time_scale());
+  while (!std::filesystem::is_directory(dir.file("out")) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(std::filesystem::is_directory(dir.file("out"))) << cli.err();
+  cli.signal_it(SIGTERM);
+  EXPECT_EQ(cli.wait(60.0 * time_scale()), 143) << cli.err();
+  const std::string info = read_text(dir.file("out/run.json"));
+  EXPECT_NE(info.find("\"stop_reason\": \"interrupted\""), std::string::npos) << info;
+  EXPECT_NE(info.find("report.md and cases.csv not written"), std::string::npos) << info;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/report.md")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/cases.csv")));
+}
+
+TEST(CliStop, SigintEndsAMissionWithEveryLogCompleteAndRunJson) {
+  TempDir dir;
+  Cli cli({"mission", kSource + "/config/missions/seawing_survey.yaml", "--out", "out", "--no-plots"}, dir.path());
+  // Under way: the first law's log has rows.
+  ASSERT_TRUE(wait_for_bytes(dir.file("out/alos/log.csv"), 1 << 16, 60.0 * time_scale())) << cli.err();
+  cli.signal_it(SIGINT);
+  EXPECT_EQ(cli.wait(60.0 * time_scale()), 130) << cli.err();
+  EXPECT_GT(complete_rows(dir.file("out/alos/log.csv")), 0);
+  const std::string info = read_text(dir.file("out/run.json"));
+  EXPECT_NE(info.find("\"stop_reason\": \"interrupted\""), std::string::npos) << info;
 }
