@@ -92,6 +92,31 @@ CLI::Validator number_in(double lo, double hi, const std::string& what) {
   return number_validator(what, [lo, hi](double v) { return v > lo && v <= hi; });
 }
 
+Split split_option(const std::string& text) {
+  try {
+    return split_from_string(text);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--split", e.what());
+  }
+}
+
+Shard shard_option(const std::string& text) {
+  if (text.empty()) return Shard{};
+  try {
+    return parse_shard(text);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--shard", e.what());
+  }
+}
+
+void seed_option(SplitSettings& settings, const SplitSettings& other, Split split, std::uint64_t seed) {
+  try {
+    set_split_seed(settings, other, split, seed);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--seed", e.what());
+  }
+}
+
 std::filesystem::path prepare_output_dir(const std::string& dir, const std::string& option) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw CLI::ValidationError(option, "expected a directory, got an empty path");

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/simulation/benchmark_shards.h"
+#include "glidetrack/simulation/benchmark_spec.h"
 
 namespace glidetrack::app {
 
@@ -37,6 +39,13 @@ CLI::Validator number_in(double lo, double hi, const std::string& what);
 
 /// Creates the output directory `dir` (and its parents) before a run. CLI::ValidationError
 /// (exit 2) naming the option if it is empty, a file, cannot be created or is not writable.
+/// The benchmark commands' options: --split ("train" or "test") and --shard ("I/N"; empty for
+/// the whole split). CLI::ValidationError at the option otherwise (exit 2).
+Split split_option(const std::string& text);
+Shard shard_option(const std::string& text);
+/// Sets `settings`' seed from --seed (the other split's seed refused at --seed).
+void seed_option(SplitSettings& settings, const SplitSettings& other, Split split, std::uint64_t seed);
+
 std::filesystem::path prepare_output_dir(const std::string& dir, const std::string& option = "--out");
 
 /// Checks that `path` can be created as a file: not empty, not a directory, its directory

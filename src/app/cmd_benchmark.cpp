@@ -106,27 +106,11 @@ int run_benchmark_command(BenchmarkOptions opt) {
   opt.file = resolve_config(opt.file, "benchmarks", "benchmark");
   const ConfigNode root = ConfigNode::load_file(opt.file);
   BenchmarkSpec spec = read_benchmark(root);
-  Split split;
-  try {
-    split = split_from_string(opt.split);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--split", e.what());
-  }
-  Shard shard;
-  if (!opt.shard.empty()) {
-    try {
-      shard = parse_shard(opt.shard);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--shard", e.what());
-    }
-  }
-  if (opt.seed_option->count() > 0) {
-    try {
-      set_split_seed(spec, split, opt.seed);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--seed", e.what());
-    }
-  }
+  const Split split = split_option(opt.split);
+  const Shard shard = shard_option(opt.shard);
+  if (opt.seed_option->count() > 0)
+    seed_option(split_settings(spec, split), split_settings(spec, split == Split::kTrain ? Split::kTest : Split::kTrain),
+                split, opt.seed);
   const long cases = split_settings(spec, split).cases;
   if (opt.shard.empty()) require_worst_logs_fit(root, spec, cases, opt.max_log_bytes);
   const std::filesystem::path out = prepare_output_dir(opt.out);

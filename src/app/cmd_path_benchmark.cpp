@@ -53,7 +53,7 @@ RunRecord path_record(const std::string& command, const std::string& file, const
   RunRecord record(command, file, out);
   record.info().integrator = integrator_name(spec.sim.integrator);
   record.extra()["split"] = to_string(split);
-  record.extra()["seed"] = (split == Split::kTrain ? spec.train : spec.test).seed;
+  record.extra()["seed"] = split_settings(spec, split).seed;
   record.extra()["laws"] = spec.laws.size();
   record.extra()["baseline"] = spec.baseline;
   record.extra()["threads"] = threads;
@@ -80,28 +80,11 @@ int run_command(PathBenchmarkOptions opt) {
   opt.file = resolve_config(opt.file, "benchmarks", "path benchmark");
   const ConfigNode root = ConfigNode::load_file(opt.file);
   PathBenchmarkSpec spec = read_path_benchmark(root);
-  Split split;
-  try {
-    split = split_from_string(opt.split);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--split", e.what());
-  }
-  Shard shard;
-  if (!opt.shard.empty()) {
-    try {
-      shard = parse_shard(opt.shard);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--shard", e.what());
-    }
-  }
-  SplitSettings& settings = split == Split::kTrain ? spec.train : spec.test;
-  const SplitSettings& other = split == Split::kTrain ? spec.test : spec.train;
-  if (opt.seed_option->count() > 0) {
-    if (opt.seed == other.seed)
-      throw CLI::ValidationError("--seed", "expected a seed other than the other split's (" +
-                                               std::to_string(other.seed) + "), so that the splits share no case");
-    settings.seed = opt.seed;
-  }
+  const Split split = split_option(opt.split);
+  const Shard shard = shard_option(opt.shard);
+  SplitSettings& settings = split_settings(spec, split);
+  if (opt.seed_option->count() > 0)
+    seed_option(settings, split_settings(spec, split == Split::kTrain ? Split::kTest : Split::kTrain), split, opt.seed);
   if (opt.cases > 0) settings.cases = std::min(settings.cases, opt.cases);
   const std::filesystem::path out = prepare_output_dir(opt.out);
   const int threads = thread_count(opt.threads);
@@ -180,7 +163,7 @@ int run_merge(const PathBenchmarkOptions& opt) {
                       "the benchmark file " + file + " as the shards ran it, but it has changed since");
   PathBenchmarkSpec spec = read_path_benchmark(ConfigNode::load_file(file));
   const Split split = split_from_string(split_name);
-  (split == Split::kTrain ? spec.train : spec.test).seed = seed;
+  split_settings(spec, split).seed = seed;
   std::vector<PathCaseResult> results;
   for (const auto& [dir, s] : shards) {
     const std::string path = (std::filesystem::path(dir) / "cases.csv").string();

@@ -74,12 +74,17 @@ SplitSettings& split_settings(BenchmarkSpec& spec, Split split) {
   return split == Split::kTrain ? spec.train : spec.test;
 }
 
+void set_split_seed(SplitSettings& settings, const SplitSettings& other, Split split, std::uint64_t seed) {
+  const Split other_split = split == Split::kTrain ? Split::kTest : Split::kTrain;
+  if (seed == other.seed)
+    throw std::invalid_argument("expected a seed other than the " + std::string(to_string(other_split)) +
+                                " split's (" + std::to_string(seed) + "), so that the splits share no case");
+  settings.seed = seed;
+}
+
 void set_split_seed(BenchmarkSpec& spec, Split split, std::uint64_t seed) {
   const Split other = split == Split::kTrain ? Split::kTest : Split::kTrain;
-  if (seed == split_settings(spec, other).seed)
-    throw std::invalid_argument("expected a seed other than the " + std::string(to_string(other)) + " split's (" +
-                                std::to_string(seed) + "), so that the splits share no case");
-  split_settings(spec, split).seed = seed;
+  set_split_seed(split_settings(spec, split), split_settings(spec, other), split, seed);
 }
 
 BenchmarkSpec read_benchmark(const ConfigNode& root) {

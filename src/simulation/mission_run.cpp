@@ -149,7 +149,7 @@ MissionRunResult run_mission(const GliderModel& plant_model, const GliderModel& 
         ctx.achieved = achieved;
         return follower.compute(x, t, ctx);
       },
-      [&](double t, const Vector12& x, const Input& achieved, const Input& command, bool euler_limit) {
+      [&](double t, const Vector12& x, const Input& achieved, const Input& command, bool /*euler_limit*/) {
         const PathErrors& e = follower.status().errors;
         sum_c2 += e.cross * e.cross;
         sum_v2 += e.vertical * e.vertical;
@@ -163,7 +163,6 @@ MissionRunResult run_mission(const GliderModel& plant_model, const GliderModel& 
           mm.turn_travel += std::abs(achieved.delta - previous.delta) + std::abs(achieved.gamma - previous.gamma);
         }
         previous = achieved;
-        (void)euler_limit;
         if (row_sink) {
           base.fill(row.data(), t, x, achieved, command);
           cols.fill(row.data(), follower);
@@ -199,10 +198,10 @@ MissionRunResult run_mission(const GliderModel& plant_model, const GliderModel& 
     out.message = "mission complete at t = " + significant(mm.time_to_finish, 6, kInMessage) + " s";
   } else if (infeasible) {
     out.reason = StopReason::kInfeasible;
-    out.message = "no progress against the current: less than " + significant(kProgressShare * U * m.progress_window, 4, kInMessage) +
-                  " m along the path in " + significant(m.progress_window, 6, kInMessage) + " s, at t = " +
-                  significant(mm.time, 6, kInMessage) + " s";
-    mm.feasible = false;
+    out.message = "no progress against the current: less than " +
+                  significant(kProgressShare * U * m.progress_window, 4, kInMessage) + " m along the path in " +
+                  significant(m.progress_window, 6, kInMessage) + " s, at t = " + significant(mm.time, 6, kInMessage) +
+                  " s";
     if (mm.infeasible_reason.empty()) mm.infeasible_reason = out.message;
   } else {
     out.reason = StopReason::kCompleted;

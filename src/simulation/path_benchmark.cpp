@@ -152,7 +152,7 @@ PathBenchmarkSpec read_path_benchmark(const ConfigNode& root) {
 }
 
 PathCase generate_path_case(const PathBenchmarkSpec& spec, Split split, long index) {
-  Rng rng = Rng::stream((split == Split::kTrain ? spec.train : spec.test).seed, static_cast<std::uint64_t>(index));
+  Rng rng = Rng::stream(split_settings(spec, split).seed, static_cast<std::uint64_t>(index));
   const MissionDraws& d = spec.missions;
   const double L = d.length;
   PathCase c;
@@ -375,6 +375,8 @@ std::vector<PathCaseResult> read_path_cases(const std::string& path, const PathB
     m.path_length = non_negative(11);
     m.time = non_negative(12);
     m.time_to_finish = get(13);
+    if (!(std::isfinite(m.time_to_finish) && (m.time_to_finish >= 0.0 || m.time_to_finish == -1.0)))
+      bad(r, kCaseColumns[13], "expected a time >= 0 or -1 (not finished), got " + shortest_decimal(m.time_to_finish));
     m.waypoints = static_cast<int>(whole(14, 0, 1e6));
     m.reached = static_cast<int>(whole(15, 0, m.waypoints));
     m.passed = static_cast<int>(whole(16, 0, m.waypoints));

@@ -26,7 +26,6 @@ const std::string kSource = GLIDETRACK_SOURCE_DIR;
 struct Vehicle {
   std::string name;
   VehicleParams params;
-  BacksteppingConfig preset;
   double length;     // [m]: distances of the mission
   double speed;      // [m/s]
   double glide;      // [rad]
@@ -39,9 +38,6 @@ Vehicle vehicle(const std::string& name) {
   Vehicle v;
   v.name = name;
   v.params = load_vehicle_file(kSource + "/config/vehicles/" + name + ".yaml");
-  const ConfigNode root = ConfigNode::load_file(kSource + "/config/controllers/" +
-                                                (mini ? std::string("simulation.yaml") : std::string("seawing.yaml")));
-  v.preset = read_controller_presets(root, {"recommended"}, v.params.actuators)[0].backstepping;
   v.length = mini ? 1.0 : 20.0;
   v.speed = mini ? 0.05 : 0.4;
   v.glide = (mini ? 40.0 : 30.0) * kRadPerDeg;
@@ -65,26 +61,42 @@ struct Settled {
   double beta_hat = 0.0;    // mean ALOS estimate [rad]
 };
 
-Settled fly_straight_leg(const Vehicle& v, GuidanceLaw law, double current, double duration) {
+// One leg north of `leg_L` L, yo-yoing through the vehicle's band, with a time limit [s].
+Mission straight_leg(const Vehicle& v, double leg_L, double time_limit) {
   Mission m;
-  m.waypoints = {{0.0, 0.0, 0.0}, {2000.0 * v.length, 0.0, 0.0}};
+  m.waypoints = {{0.0, 0.0, 0.0}, {leg_L * v.length, 0.0, 0.0}};
   m.depth_min = v.band[0];
   m.depth_max = v.band[1];
   m.glide_angle = v.glide;
   m.speed = v.speed;
   m.switch_radius = 2.0 * v.length;
-  m.time_limit = duration;
-  const MissionPath path(m, v.band[0]);
-  const GliderModel model(v.params);
+  m.time_limit = time_limit;
+  return m;
+}
+
+// RK4 at 0.05 s, 10 Hz control, the vehicle's actuators.
+SimulationSettings ten_hertz(const Vehicle& v) {
   SimulationSettings sim;
   sim.dt = 0.05;
   sim.control_period = 0.1;
   sim.limits = v.params.actuators;
+  return sim;
+}
+
+// At the top of the band, level, at half the mission speed, `cross` [m] to port of the leg.
+Vector12 start_of(const Vehicle& v, double cross) {
   Vector12 x0 = Vector12::Zero();
-  x0[kX] = 0.0;
-  x0[kY] = -5.0 * v.length;  // starts off the track
+  x0[kY] = -cross;
   x0[kZ] = v.band[0];
   x0[kV1] = 0.5 * v.speed;
+  return x0;
+}
+
+Settled fly_straight_leg(const Vehicle& v, GuidanceLaw law, double current, double duration) {
+  const MissionPath path(straight_leg(v, 2000.0, duration), v.band[0]);
+  const GliderModel model(v.params);
+  const SimulationSettings sim = ten_hertz(v);
+  const Vector12 x0 = start_of(v, 5.0 * v.length);  // starts off the track
   const PathFollowerConfig config = law_config(v, law);
   const LogLayout layout = mission_log_layout(v.params.actuators, law);
   const std::size_t t_col = layout.at("t"), cross = layout.at("cross_track"), psi = layout.at("psi");
@@ -113,6 +125,13 @@ Settled fly_straight_leg(const Vehicle& v, GuidanceLaw law, double current, doub
   s.crab /= static_cast<double>(std::max(n, 1L));
   s.beta_hat /= static_cast<double>(std::max(n, 1L));
   return s;
+}
+
+// The run stayed finite and in the Euler angles' domain, and ended within 0.1 L of the track.
+void expect_on_track(const Settled& s, const Vehicle& v) {
+  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
+  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
+  EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
 }
 
 }  // namespace
@@ -234,67 +253,42 @@ TEST_P(StraightLeg, AlosEstimatesTheCrabAngleAndTheCrossTrackErrorVanishes) {
   const Vehicle v = vehicle(GetParam());
   const double duration = 2500.0 * v.length / (10.0 * v.speed);
   const Settled s = fly_straight_leg(v, GuidanceLaw::kAlos, v.current, duration);
-  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
-  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
+  expect_on_track(s, v);
   // The crab angle the current needs is about asin(c / U): several degrees.
   EXPECT_GT(std::abs(s.crab), 0.5 * std::asin(v.current / (v.speed * std::cos(v.glide))));
   EXPECT_NEAR(s.beta_hat, s.crab, 0.15 * std::abs(s.crab)) << v.name;
-  EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
 }
 
 TEST_P(StraightLeg, IlosBringsTheCrossTrackErrorToZero) {
   const Vehicle v = vehicle(GetParam());
   // The integral state settles more slowly than ALOS's estimate: twice the run.
   const double duration = 5000.0 * v.length / (10.0 * v.speed);
-  const Settled s = fly_straight_leg(v, GuidanceLaw::kIlos, v.current, duration);
-  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
-  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
-  EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
+  expect_on_track(fly_straight_leg(v, GuidanceLaw::kIlos, v.current, duration), v);
 }
 
 TEST_P(StraightLeg, TheBacksteppingLawBringsTheCrossTrackErrorToZero) {
   const Vehicle v = vehicle(GetParam());
   const double duration = 2500.0 * v.length / (10.0 * v.speed);
-  const Settled s = fly_straight_leg(v, GuidanceLaw::kBackstepping, v.current, duration);
-  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
-  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
-  EXPECT_LT(s.max_cross, 0.1 * v.length) << v.name;
+  expect_on_track(fly_straight_leg(v, GuidanceLaw::kBackstepping, v.current, duration), v);
 }
 
 // On Seawing the path-parameter law does not hold the track (docs/guidance.md, "Status").
 TEST(StraightLegMiniglider, ThePathParameterLawBringsTheCrossTrackErrorToZero) {
   const Vehicle v = vehicle("miniglider");
   const double duration = 2500.0 * v.length / (10.0 * v.speed);
-  const Settled s = fly_straight_leg(v, GuidanceLaw::kPathParameter, v.current, duration);
-  ASSERT_NE(s.result.reason, StopReason::kNonFinite) << s.result.message;
-  EXPECT_EQ(s.result.metrics.euler_limit_samples, 0);
-  EXPECT_LT(s.max_cross, 0.1 * v.length);
+  expect_on_track(fly_straight_leg(v, GuidanceLaw::kPathParameter, v.current, duration), v);
 }
 
 TEST_P(StraightLeg, ACurrentTheVehicleCannotStemIsReportedInfeasible) {
   const Vehicle v = vehicle(GetParam());
   // Straight against the leg at 1.2 times the glide's horizontal speed.
   const double U = v.speed * std::cos(v.glide);
-  Mission m;
-  m.waypoints = {{0.0, 0.0, 0.0}, {500.0 * v.length, 0.0, 0.0}};
-  m.depth_min = v.band[0];
-  m.depth_max = v.band[1];
-  m.glide_angle = v.glide;
-  m.speed = v.speed;
-  m.switch_radius = 2.0 * v.length;
-  m.time_limit = 1e5;
+  Mission m = straight_leg(v, 500.0, 1e5);
   m.progress_window = 50.0 * v.length / v.speed;
   const MissionPath path(m, v.band[0]);
   const GliderModel model(v.params);
-  SimulationSettings sim;
-  sim.dt = 0.05;
-  sim.control_period = 0.1;
-  sim.limits = v.params.actuators;
-  Vector12 x0 = Vector12::Zero();
-  x0[kZ] = v.band[0];
-  x0[kV1] = 0.5 * v.speed;
-  const MissionRunResult r = run_mission(model, model, path, law_config(v, GuidanceLaw::kAlos), sim,
-                                         CurrentModel::steady({-1.2 * U, 0.0, 0.0}), x0, Input{});
+  const MissionRunResult r = run_mission(model, model, path, law_config(v, GuidanceLaw::kAlos), ten_hertz(v),
+                                         CurrentModel::steady({-1.2 * U, 0.0, 0.0}), start_of(v, 0.0), Input{});
   EXPECT_FALSE(r.metrics.feasible_a_priori);
   EXPECT_EQ(r.reason, StopReason::kInfeasible) << r.message;
   EXPECT_FALSE(r.metrics.feasible);

@@ -175,7 +175,7 @@ class AngleFilter {
   explicit AngleFilter(const ReferenceFilterGains& gains) : g_(gains) {}
   /// Starts at angle a with rate 0.
   void reset(double a);
-  /// Advances over dt [s] toward `command` (exact for the linear part over dt, sub-stepped).
+  /// Advances over dt [s] toward `command`, by semi-implicit Euler steps of at most 0.05 / w.
   void update(double command, double dt);
   double angle() const { return a_; }  ///< unwrapped [rad]
   double rate() const { return r_; }   ///< [rad/s]

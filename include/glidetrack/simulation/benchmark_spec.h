@@ -110,5 +110,7 @@ SplitSettings& split_settings(BenchmarkSpec& spec, Split split);
 /// Draws the cases of `split` from `seed` instead of the file's. std::invalid_argument if it is
 /// the other split's seed: the splits would then share every case.
 void set_split_seed(BenchmarkSpec& spec, Split split, std::uint64_t seed);
+/// The same for any benchmark's pair of splits: `settings` of split `split`, `other` the other's.
+void set_split_seed(SplitSettings& settings, const SplitSettings& other, Split split, std::uint64_t seed);
 
 }  // namespace glidetrack

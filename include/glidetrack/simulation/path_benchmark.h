@@ -64,6 +64,14 @@ struct PathBenchmarkSpec {
   CaseDraws plant;  ///< the spreads of the plant's parameters (only those fields are used)
 };
 
+/// The seed and case count of `split`: spec.train or spec.test.
+inline const SplitSettings& split_settings(const PathBenchmarkSpec& spec, Split split) {
+  return split == Split::kTrain ? spec.train : spec.test;
+}
+inline SplitSettings& split_settings(PathBenchmarkSpec& spec, Split split) {
+  return split == Split::kTrain ? spec.train : spec.test;
+}
+
 /// Reads a path benchmark file (config/benchmarks/paths_*.yaml, kind: path_benchmark,
 /// docs/guidance.md); ConfigError naming the file, key path and line for any bad value.
 PathBenchmarkSpec read_path_benchmark(const ConfigNode& root);
