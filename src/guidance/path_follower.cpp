@@ -90,8 +90,7 @@ const SteadyGlide& GlideSchedule::at_s(double s, double u) const {
 
 PathFollower::PathFollower(const GliderModel& model, const MissionPath& path, const PathFollowerConfig& config,
                            const ActuatorLimits& limits)
-    : model_(model),
-      path_(path),
+    : path_(path),
       config_(config),
       limits_(limits),
       glides_(model, path, limits),

@@ -194,7 +194,7 @@ struct FollowerStatus {
 
 class PathFollower {
  public:
-  /// Keeps references to model and path. Throws std::invalid_argument on bad gains or a mission
+  /// Keeps references to model (through its autopilot) and path. Throws std::invalid_argument on bad gains or a mission
   /// the vehicle cannot glide (GlideSchedule).
   PathFollower(const GliderModel& model, const MissionPath& path, const PathFollowerConfig& config,
                const ActuatorLimits& limits);
@@ -212,7 +212,6 @@ class PathFollower {
  private:
   ReferenceSample reference(double s, double u, double s_dot, double s_ddot) const;
 
-  const GliderModel& model_;
   const MissionPath& path_;
   PathFollowerConfig config_;
   ActuatorLimits limits_;
