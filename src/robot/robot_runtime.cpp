@@ -92,6 +92,7 @@ void validate(const RuntimeSettings& s) {
     throw std::invalid_argument("runtime: rate must be in (0, 1000] Hz");
   if (!(std::isfinite(s.duration) && s.duration > 0.0)) throw std::invalid_argument("runtime: duration must be > 0");
   if (s.reconnect_attempts < 0) throw std::invalid_argument("runtime: reconnect attempts must be >= 0");
+  if (!(std::isfinite(s.pace) && s.pace >= 0.0)) throw std::invalid_argument("runtime: pace must be >= 0");
   if (!(std::isfinite(s.reconnect_interval) && s.reconnect_interval >= 0.0))
     throw std::invalid_argument("runtime: reconnect interval must be >= 0");
 }
@@ -99,8 +100,9 @@ void validate(const RuntimeSettings& s) {
 std::vector<std::string> runtime_log_columns() { return RuntimeLog().layout.names(); }
 
 RobotRuntime::RobotRuntime(RobotLink& link, RobotCycle& cycle, RuntimeSettings settings)
-    : link_(link), cycle_(cycle), settings_(settings) {
+    : link_(link), cycle_(cycle), settings_(settings), layout_(std::make_unique<RuntimeLog>()) {
   validate(settings_);
+  row_.assign(layout_->layout.size(), 0.0);
 }
 
 RobotRuntime::~RobotRuntime() {
@@ -108,9 +110,7 @@ RobotRuntime::~RobotRuntime() {
 }
 
 void RobotRuntime::open_log(const std::string& path) {
-  layout_ = std::make_unique<RuntimeLog>();
   log_ = std::make_unique<CsvLog>(path, layout_->layout.names());
-  row_.assign(layout_->layout.size(), 0.0);
 }
 
 void RobotRuntime::open_events(const std::string& path, bool echo) {
@@ -129,6 +129,7 @@ void RobotRuntime::event(double t, const std::string& text) {
     std::fflush(events_);
   }
   if (echo_) std::cerr << "run-robot: " << head << text << "\n";
+  for (RowObserver* o : observers_) o->event(t, text);
 }
 
 bool RobotRuntime::try_connect(double t, const char* why) {
@@ -143,7 +144,7 @@ bool RobotRuntime::try_connect(double t, const char* why) {
 
 void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame& f, const RobotCycleResult& r,
                              bool sent, double late, double compute, bool overrun, long skipped) {
-  if (!log_) return;
+  if (!log_ && observers_.empty()) return;
   const Estimate& est = cycle_.estimate();
   const RuntimeLog& c = *layout_;
   double* row = row_.data();
@@ -164,7 +165,8 @@ void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame
   row[c.compute] = compute;
   row[c.overrun] = overrun ? 1.0 : 0.0;
   row[c.skipped] = static_cast<double>(skipped);
-  if (log_failed_) return;
+  for (RowObserver* o : observers_) o->row(row, row_.size());
+  if (!log_ || log_failed_) return;
   try {
     log_->write_row(row, row_.size());
   } catch (const std::exception& e) {
@@ -338,6 +340,14 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
   log_failed_ = false;
   stop_ = &stop;
   Clock clock;
+  const std::vector<std::string> columns = layout_->layout.names();
+  for (RowObserver* o : observers_) o->begin(columns);
+  struct EndObservers {
+    const std::vector<RowObserver*>& observers;
+    ~EndObservers() {
+      for (RowObserver* o : observers) o->end();
+    }
+  } end_observers{observers_};
   if (!start(res, clock)) return res;
 
   const double t0 = clock.now();
@@ -412,6 +422,7 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     if (clock.stepped) {
       if (link_.connected()) {
         link_.send_step(period);
+        if (settings_.pace > 0.0) sleep_until_monotonic(start_wall + period / settings_.pace);
       } else {
         sleep_until_monotonic(start_wall + period);  // no server clock to follow: real time
       }

@@ -121,10 +121,20 @@ struct SimRobotServer::PlantLog {
 };
 
 void SimRobotServer::open_log(const std::string& path) {
-  plant_log_ = std::make_unique<PlantLog>();
+  if (!plant_log_) plant_log_ = std::make_unique<PlantLog>();
   log_ = std::make_unique<CsvLog>(path, plant_log_->layout.names());
   log_index_ = 0;
   maybe_log();
+}
+
+void SimRobotServer::add_observer(RowObserver& o) {
+  if (!plant_log_) plant_log_ = std::make_unique<PlantLog>();
+  o.begin(plant_log_->layout.names());
+  observers_.push_back(&o);
+  if (!log_) {
+    log_index_ = 0;
+    maybe_log();
+  }
 }
 
 void SimRobotServer::open_events(const std::string& path, bool echo) {
@@ -143,10 +153,11 @@ void SimRobotServer::event(const std::string& text) {
     std::fflush(events_);
   }
   if (echo_events_) std::cerr << "sim-robot: " << head << text << "\n";
+  for (RowObserver* o : observers_) o->event(t_, text);
 }
 
 void SimRobotServer::maybe_log() {
-  if (!log_) return;
+  if (!log_ && observers_.empty()) return;
   while (t_ >= static_cast<double>(log_index_) * settings_.log_period - 1e-9 * settings_.dt) {
     const PlantLog& c = *plant_log_;
     double* row = plant_log_->row.data();
@@ -159,7 +170,8 @@ void SimRobotServer::maybe_log() {
     row[c.servo] = command_raw_.servo_deg;
     row[c.faults] = mask;
     row[c.clients] = static_cast<double>(clients_.size());
-    log_->write_row(row, plant_log_->row.size());
+    for (RowObserver* o : observers_) o->row(row, plant_log_->row.size());
+    if (log_) log_->write_row(row, plant_log_->row.size());
     ++log_index_;
   }
 }

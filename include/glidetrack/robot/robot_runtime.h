@@ -36,6 +36,7 @@
 #include "glidetrack/robot/robot_cycle.h"
 #include "glidetrack/loop/loop_timing.h"
 #include "glidetrack/robot/robot_link.h"
+#include "glidetrack/robot/runtime_observer.h"
 
 namespace glidetrack {
 
@@ -49,6 +50,9 @@ struct RuntimeSettings {
   double reconnect_interval = 0.5; ///< between attempts [s], >= 0
   ChannelMask channels = kAllChannels;  ///< channels read every cycle
   ErrorSettings metric_errors;     ///< errors logged (c = pi/9, as the paper reports them)
+  /// Stepped server clock only: at most this many mission seconds per wall-clock second, so a
+  /// stepped run can be watched live; 0 runs as fast as both sides compute. >= 0.
+  double pace = 0.0;
 };
 
 /// Highest control rate [Hz].
@@ -98,6 +102,9 @@ class RobotRuntime {
   void open_log(const std::string& path);
   /// Event lines (connection, failsafe, end) go to this file, and to stderr if echo.
   void open_events(const std::string& path, bool echo);
+  /// Hands every row of the log and every event to o as well (live telemetry); o must outlive
+  /// the runtime. Rows go to observers whether or not a log is open.
+  void add_observer(RowObserver& o) { observers_.push_back(&o); }
 
   /// Runs the mission from the launch state x0 and actuator positions u0. `stop` is polled
   /// every cycle and during waits (set it from a signal handler: it is lock-free); its value,
@@ -129,6 +136,7 @@ class RobotRuntime {
   std::unique_ptr<RuntimeLog> layout_;
   std::unique_ptr<CsvLog> log_;
   std::vector<double> row_;
+  std::vector<RowObserver*> observers_;
   std::FILE* events_ = nullptr;
   bool echo_ = false;
   double wall0_ = 0.0;

@@ -35,6 +35,7 @@
 
 #include "glidetrack/estimation/sensor_suite.h"
 #include "glidetrack/io/csv_log.h"
+#include "glidetrack/robot/runtime_observer.h"
 #include "glidetrack/loop/plant_simulator.h"
 #include "glidetrack/model/glider_model.h"
 #include "glidetrack/robot/actuator_wiring.h"
@@ -100,6 +101,9 @@ class SimRobotServer {
   void open_log(const std::string& path);
   /// Event lines ("t=... fault dropout for 1 s") go to this file and to stderr if `echo`.
   void open_events(const std::string& path, bool echo);
+  /// Hands every row of the plant log (at log_period, whether or not a log is open) and every
+  /// event to o as well (live telemetry of the truth); o must outlive the server.
+  void add_observer(RowObserver& o);
 
   /// Starts a fault now (F line semantics).
   void inject(FaultKind kind, double duration, double value);
@@ -183,6 +187,7 @@ class SimRobotServer {
   SimServerStats stats_;
   std::unique_ptr<PlantLog> plant_log_;
   std::unique_ptr<CsvLog> log_;
+  std::vector<RowObserver*> observers_;
   std::FILE* events_ = nullptr;
   bool echo_events_ = false;
 };
