@@ -68,6 +68,34 @@ target_include_directories(glidetrack PUBLIC
   $<BUILD_INTERFACE:${GLIDETRACK_GENERATED_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(glidetrack PRIVATE ${GLIDETRACK_GENERATED_DIR})
+# The built-in telemetry page (docs/robot.md, "Live view"): web/ and uPlot from npm (web/package.json,
+# installed by scripts/setup.sh), embedded in the library at build time.
+set(GLIDETRACK_UPLOT_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/uplot/dist CACHE PATH "uPlot's dist folder (npm ci in web/)")
+if(NOT EXISTS ${GLIDETRACK_UPLOT_DIR}/uPlot.iife.min.js)
+  message(WARNING "uPlot not found in ${GLIDETRACK_UPLOT_DIR}: the live page will draw no charts (run scripts/setup.sh)")
+endif()
+set(telemetry_page_files
+  "/index.html=text/html=${PROJECT_SOURCE_DIR}/web/index.html"
+  "/live.js=text/javascript=${PROJECT_SOURCE_DIR}/web/live.js"
+  "/live.css=text/css=${PROJECT_SOURCE_DIR}/web/live.css"
+  "/uPlot.iife.min.js=text/javascript=${GLIDETRACK_UPLOT_DIR}/uPlot.iife.min.js"
+  "/uPlot.min.css=text/css=${GLIDETRACK_UPLOT_DIR}/uPlot.min.css")
+set(telemetry_page_inc ${GLIDETRACK_GENERATED_DIR}/telemetry_page.inc)
+set(telemetry_page_depends)
+foreach(f uPlot.iife.min.js uPlot.min.css)
+  if(EXISTS ${GLIDETRACK_UPLOT_DIR}/${f})
+    list(APPEND telemetry_page_depends ${GLIDETRACK_UPLOT_DIR}/${f})
+  endif()
+endforeach()
+add_custom_command(OUTPUT ${telemetry_page_inc}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${telemetry_page_inc} "-DFILES=${telemetry_page_files}"
+          "-DMISSING_TEXT=/* uPlot was not bundled in this build: run npm ci in web/ (scripts/setup.sh) */"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake ${PROJECT_SOURCE_DIR}/web/index.html
+          ${PROJECT_SOURCE_DIR}/web/live.js ${PROJECT_SOURCE_DIR}/web/live.css ${telemetry_page_depends}
+  COMMENT "Embedding the telemetry page"
+  VERBATIM)
+target_sources(glidetrack PRIVATE ${telemetry_page_inc})
 target_link_libraries(glidetrack PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp Boost::headers Threads::Threads)
 # The headers need C++17; a consumer building with an older standard is raised to it.
@@ -139,6 +167,16 @@ if(GLIDETRACK_BUILD_TESTS)
     set_tests_properties(golden.ShippedRunsKeepTheirBytes PROPERTIES TIMEOUT 1800)
   endif()
   if(NOT CMAKE_CROSSCOMPILING)
+    # Live telemetry against clients nobody here wrote (tests/telemetry; npm ci there, as
+    # scripts/setup.sh does): Foxglove's ws-protocol client, and the live page in Chromium.
+    add_test(NAME telemetry.FoxgloveClientsReadEveryMessageOfARobotRunAndOfTheTruth
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/telemetry/run_node_test.sh client $<TARGET_FILE:glidetrack_cli>
+              ${PROJECT_BINARY_DIR}/telemetry/client)
+    add_test(NAME telemetry.TheLivePageShowsTheRunInChromium
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/telemetry/run_node_test.sh page $<TARGET_FILE:glidetrack_cli>
+              ${PROJECT_BINARY_DIR}/telemetry/page)
+    set_tests_properties(telemetry.FoxgloveClientsReadEveryMessageOfARobotRunAndOfTheTruth
+      telemetry.TheLivePageShowsTheRunInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

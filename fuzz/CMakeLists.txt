@@ -41,6 +41,8 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   find_package(Threads REQUIRED)
   file(GLOB_RECURSE library_sources ${GLIDETRACK_ROOT}/src/*.cpp)
   list(FILTER library_sources EXCLUDE REGEX "/src/app/")
+  # The telemetry server (Boost.Beast and the embedded page) reads no config file.
+  list(FILTER library_sources EXCLUDE REGEX "/src/robot/telemetry_server.cpp$")
   # The generated headers of the library's build (version.h, the git commit), for this build.
   set(PROJECT_VERSION_MAJOR 0)
   set(PROJECT_VERSION_MINOR 0)

@@ -17,6 +17,7 @@
 #include "command_registry.h"
 #include "data_dir.h"
 #include "run_record.h"
+#include "telemetry_options.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/robot/robot_config.h"
@@ -36,6 +37,8 @@ struct RunRobotOptions {
   double duration = 0.0;
   bool quiet = false;
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
+  double pace = 0.0;
+  TelemetryOptions telemetry;
 };
 
 void add_timing(RunInfo& info, const char* name, const Percentiles& p) {
@@ -51,6 +54,8 @@ int run_robot(const RunRobotOptions& opt) {
   if (!opt.host.empty()) cfg.link.host = opt.host;
   if (opt.port != 0) cfg.link.port = opt.port;
   if (opt.duration > 0.0) cfg.runtime.duration = opt.duration;
+  cfg.runtime.pace = opt.pace;
+  check_telemetry_options(opt.telemetry);
 
   validate(cfg.runtime);
   // One log row per cycle, at most max_runtime_cycles() of them: refuse before connecting.
@@ -73,6 +78,9 @@ int run_robot(const RunRobotOptions& opt) {
   RobotCycle cycle(*estimator, *controller, *cfg.reference, cfg.wiring, failsafe, cfg.runtime.metric_errors,
                      1.0 / cfg.runtime.rate);
   RobotRuntime runtime(link, cycle, cfg.runtime);
+  const std::unique_ptr<TelemetryServer> telemetry =
+      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "run-robot", "", opt.quiet);
+  if (telemetry) runtime.add_observer(*telemetry);
 
   const std::filesystem::path out = prepare_output_dir(opt.out);
   RunRecord record("run-robot", config_file, out);
@@ -114,6 +122,13 @@ int run_robot(const RunRobotOptions& opt) {
   info.extra["late_replies_dropped"] = r.link.late_dropped;
   info.extra["commands_sent"] = r.link.commands_sent;
   info.extra["reconnects"] = r.link.connects > 0 ? r.link.connects - 1 : 0;
+  if (telemetry) {
+    telemetry->stop();  // sends what is queued, at most a second
+    info.extra["telemetry_port"] = telemetry->port();
+    info.extra["telemetry_sessions"] = telemetry->sessions();
+    info.extra["telemetry_dropped"] = telemetry->dropped();
+    info.extra["telemetry_ring_drops"] = telemetry->ring_drops();
+  }
   int code = kExitFailure;
   if (r.completed) code = kExitOk;
   if (r.failsafe == FailsafeReason::kSignal) code = exit_code_for_signal(interrupt_requested());
@@ -145,6 +160,12 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("--duration", opt->duration, "mission length [s] (default: the config's loop.duration)")
       ->default_str("")
       ->check(finite_positive());
+  cmd->add_option("--pace", opt->pace,
+                  "stepped server clock: at most this many mission seconds per wall-clock second, to watch a "
+                  "stepped run live (default: as fast as both sides compute)")
+      ->check(finite_positive())
+      ->default_str("");
+  add_telemetry_options(cmd, opt->telemetry);
   add_max_log_size_option(cmd, opt->max_log_bytes);
   add_quiet_flag(cmd, opt->quiet)->description("no events on stderr and no summary on stdout (why a run failed still on stderr)");
   return [opt] { return run_robot(*opt); };

@@ -14,6 +14,7 @@
 #include "cli_support.h"
 #include "command_registry.h"
 #include "data_dir.h"
+#include "telemetry_options.h"
 #include "glidetrack/robot/robot_config.h"
 #include "glidetrack/util/interrupt.h"
 
@@ -29,6 +30,7 @@ struct SimRobotOptions {
   std::uint64_t seed = 0;
   CLI::Option* seed_option = nullptr;
   bool quiet = false;
+  TelemetryOptions telemetry;
 };
 
 int run_sim_robot(const SimRobotOptions& opt) {
@@ -45,17 +47,11 @@ int run_sim_robot(const SimRobotOptions& opt) {
   } else {
     server.open_events("", !opt.quiet);
   }
-  if (!opt.port_file.empty()) {
-    const std::string tmp = opt.port_file + ".tmp";
-    try {
-      write_text_file(tmp, std::to_string(server.port()) + "\n");
-    } catch (const std::exception& e) {
-      throw CLI::ValidationError("--port-file", e.what());
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, opt.port_file, ec);
-    if (ec) throw CLI::ValidationError("--port-file", "cannot write '" + opt.port_file + "': " + ec.message());
-  }
+  if (!opt.port_file.empty()) write_port_file(opt.port_file, server.port(), "--port-file");
+  check_telemetry_options(opt.telemetry);
+  const std::unique_ptr<TelemetryServer> telemetry =
+      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "sim-robot", "/truth", opt.quiet);
+  if (telemetry) server.add_observer(*telemetry);
   if (!opt.quiet)
     std::cout << "sim-robot: listening on 127.0.0.1:" << server.port() << " ("
               << (cfg.server.stepped ? "stepped clock" : "free-running clock, speed " + std::to_string(cfg.server.speed))
@@ -83,6 +79,7 @@ std::function<int()> setup(CLI::App& app) {
       ->default_str("");
   opt->seed_option = add_seed_option(cmd, opt->seed, "the sensor noise and garbage lines (default: the config's seed)");
   opt->seed_option->default_str("");
+  add_telemetry_options(cmd, opt->telemetry);
   add_quiet_flag(cmd, opt->quiet)->description("no events on stderr and no summary on stdout (errors still on stderr)");
   return [opt] { return run_sim_robot(*opt); };
 }

@@ -7,9 +7,13 @@
 
 #include <atomic>
 #include <cstring>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "glidetrack/robot/robot_link.h"
+#include "glidetrack/robot/robot_runtime.h"
+#include "glidetrack/robot/telemetry_server.h"
 #include "robot_pipeline.h"
 #include "support/counting_allocator.h"
 
@@ -89,5 +93,26 @@ TEST(RobotAllocation, ReadEstimateControlAndCommandAllocateNothing) {
   // Then every cycle was answered and controlled, and nothing was allocated
   EXPECT_EQ(ok, 500);
   EXPECT_FALSE(p.failsafe.active()) << p.failsafe.message();
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(TelemetryServer, PublishingARowAllocatesNothing) {
+  // Given a server whose channels are set up (no client: the server thread drains the ring)
+  TelemetrySettings s;
+  s.port = 0;
+  TelemetryServer server(s, ActuatorLimits::paper());
+  server.begin(runtime_log_columns());
+  const std::vector<double> row(runtime_log_columns().size(), 0.25);
+  server.row(row.data(), row.size());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // When 1000 rows are published (events, a few per run, are not the hot loop)
+  long allocations = 0;
+  {
+    AllocationCounter c;
+    for (int k = 0; k < 1000; ++k) {
+      server.row(row.data(), row.size());
+    }
+    allocations = c.count();
+  }
   EXPECT_EQ(allocations, 0);
 }
