@@ -100,35 +100,59 @@ void append_pretty(std::string& out, const Json& v, std::size_t indent) {
 
 }  // namespace
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no NaN or infinity
-  if (v == 0.0) return std::signbit(v) ? "-0.0" : "0";  // "-0" would read back as the integer 0
-  // The shortest digits that read back to v (std::to_chars, scientific), laid out as
-  // ECMAScript does: plain decimals for exponents in [-7, 21), else d.ddde+X.
-  char sci[40];
-  char* end = std::to_chars(sci, sci + sizeof sci, v, std::chars_format::scientific).ptr;
-  const std::string text(sci, static_cast<std::size_t>(end - sci));
-  const std::size_t e_at = text.find('e');
-  const bool negative = text[0] == '-';
-  std::string digits;
-  for (std::size_t i = negative ? 1 : 0; i < e_at; ++i)
-    if (text[i] != '.') digits += text[i];
-  const int exponent = std::stoi(text.substr(e_at + 1));
-  const int k = static_cast<int>(digits.size());
-  const int n = exponent + 1;  // position of the decimal point after the first digit
-  std::string out = negative ? "-" : "";
-  if (k <= n && n <= 21) {
-    out += digits + std::string(static_cast<std::size_t>(n - k), '0');
-  } else if (0 < n && n <= 21) {
-    out += digits.substr(0, static_cast<std::size_t>(n)) + "." + digits.substr(static_cast<std::size_t>(n));
-  } else if (-6 < n && n <= 0) {
-    out += "0." + std::string(static_cast<std::size_t>(-n), '0') + digits;
-  } else {
-    out += digits.substr(0, 1);
-    if (k > 1) out += "." + digits.substr(1);
-    out += exponent < 0 ? "e-" : "e+";
-    out += std::to_string(std::abs(exponent));
+void append_json_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";  // JSON has no NaN or infinity
+    return;
   }
+  if (v == 0.0) {
+    out += std::signbit(v) ? "-0.0" : "0";  // "-0" would read back as the integer 0
+    return;
+  }
+  // The shortest digits that read back to v (std::to_chars, scientific: [-]d[.ddd]e(+|-)XX),
+  // laid out as ECMAScript does: plain decimals for exponents in [-7, 21), else d.ddde+X.
+  char sci[40];
+  const char* const end = std::to_chars(sci, sci + sizeof sci, v, std::chars_format::scientific).ptr;
+  const char* p = sci;
+  const bool negative = *p == '-';
+  if (negative) ++p;
+  char digits[24];
+  int k = 0;
+  for (; *p != 'e'; ++p)
+    if (*p != '.') digits[k++] = *p;
+  ++p;
+  if (*p == '+') ++p;
+  int exponent = 0;
+  std::from_chars(p, end, exponent);
+  const int n = exponent + 1;  // position of the decimal point after the first digit
+  const auto count = [](int c) { return static_cast<std::size_t>(c); };
+  if (negative) out += '-';
+  if (k <= n && n <= 21) {
+    out.append(digits, count(k));
+    out.append(count(n - k), '0');
+  } else if (0 < n && n <= 21) {
+    out.append(digits, count(n));
+    out += '.';
+    out.append(digits + n, count(k - n));
+  } else if (-6 < n && n <= 0) {
+    out += "0.";
+    out.append(count(-n), '0');
+    out.append(digits, count(k));
+  } else {
+    out += digits[0];
+    if (k > 1) {
+      out += '.';
+      out.append(digits + 1, count(k - 1));
+    }
+    out += exponent < 0 ? "e-" : "e+";
+    char e[8];
+    out.append(e, static_cast<std::size_t>(std::to_chars(e, e + sizeof e, std::abs(exponent)).ptr - e));
+  }
+}
+
+std::string json_number(double v) {
+  std::string out;
+  append_json_number(out, v);
   return out;
 }
 

@@ -42,4 +42,8 @@ std::string json_string(const std::string& text);
 /// The shortest decimal text that reads back to v; "null" if v is not finite.
 std::string json_number(double v);
 
+/// Appends json_number(v) to out; allocates nothing beyond what out's growth needs, for
+/// writers of many small documents (the messages of an MCAP export, loop/log_mcap.h).
+void append_json_number(std::string& out, double v);
+
 }  // namespace glidetrack
