@@ -125,6 +125,8 @@ rows=$(($(wc -l <robot/log.csv) - 1))
 [ ! -s sim_robot.out ] || { cat sim_robot.out >&2; fail "sim-robot --quiet wrote to stdout or stderr"; }
 expect 0 plot_robot "$gt" plot robot
 [ -s robot/log.png ] || fail "plot wrote no robot/log.png"
+expect 0 export "$gt" export robot --quiet
+[ -s robot/robot.mcap ] || fail "export wrote no robot/robot.mcap"
 echo "all commands ran from $(pwd) with the install at $prefix"
 RUNS
 
