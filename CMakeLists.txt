@@ -139,6 +139,27 @@ if(GLIDETRACK_BUILD_TESTS)
     set_tests_properties(golden.ShippedRunsKeepTheirBytes PROPERTIES TIMEOUT 1800)
   endif()
   if(NOT CMAKE_CROSSCOMPILING)
+    # glidetrack export's MCAP files, read by a reader nobody here wrote: @mcap/core under Node
+    # (tests/mcap). The build installs the pinned packages of tests/mcap/package-lock.json into
+    # the build tree with npm ci; without node or them the test reports itself skipped.
+    option(GLIDETRACK_NODE_TESTS "Install tests/mcap's npm packages (npm ci) for the MCAP test" ON)
+    find_program(GLIDETRACK_NPM npm)
+    set(GLIDETRACK_NODE_DIR ${PROJECT_BINARY_DIR}/node/mcap)
+    if(GLIDETRACK_NODE_TESTS AND GLIDETRACK_NPM)
+      file(MAKE_DIRECTORY ${GLIDETRACK_NODE_DIR})
+      add_custom_command(OUTPUT ${GLIDETRACK_NODE_DIR}/node_modules/.package-lock.json
+        COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/tests/mcap/package.json
+                ${PROJECT_SOURCE_DIR}/tests/mcap/package-lock.json ${GLIDETRACK_NODE_DIR}
+        COMMAND ${GLIDETRACK_NPM} ci --no-audit --no-fund --loglevel=error
+        WORKING_DIRECTORY ${GLIDETRACK_NODE_DIR}
+        DEPENDS ${PROJECT_SOURCE_DIR}/tests/mcap/package.json ${PROJECT_SOURCE_DIR}/tests/mcap/package-lock.json
+        COMMENT "Installing @mcap/core for the MCAP test (npm ci)")
+      add_custom_target(glidetrack_node_modules ALL DEPENDS ${GLIDETRACK_NODE_DIR}/node_modules/.package-lock.json)
+    endif()
+    add_test(NAME mcap.ExportedFilesReadWithMcapCore
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mcap/run_test.sh $<TARGET_FILE:glidetrack_cli>
+              ${GLIDETRACK_NODE_DIR}/node_modules ${PROJECT_BINARY_DIR}/mcap_check ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mcap.ExportedFilesReadWithMcapCore PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

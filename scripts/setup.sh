@@ -9,6 +9,11 @@ packages=(
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev
   clang libclang-rt-14-dev
 )
+# Node and npm for the MCAP test (tests/mcap reads the exported files with @mcap/core, which the
+# build installs with npm ci): Debian's, unless an npm is on PATH already (a newer Node kept).
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 if [ -n "${GLIDETRACK_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$GLIDETRACK_EXTRA_PACKAGES"
   packages+=("${extra[@]}")
