@@ -68,12 +68,11 @@ target_include_directories(glidetrack PUBLIC
   $<BUILD_INTERFACE:${GLIDETRACK_GENERATED_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(glidetrack PRIVATE ${GLIDETRACK_GENERATED_DIR})
-# The built-in telemetry page (docs/robot.md, "Live view"): web/ and uPlot from npm (web/package.json,
-# installed by scripts/setup.sh), embedded in the library at build time.
-set(GLIDETRACK_UPLOT_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/uplot/dist CACHE PATH "uPlot's dist folder (npm ci in web/)")
-if(NOT EXISTS ${GLIDETRACK_UPLOT_DIR}/uPlot.iife.min.js)
-  message(WARNING "uPlot not found in ${GLIDETRACK_UPLOT_DIR}: the live page will draw no charts (run scripts/setup.sh)")
-endif()
+# The built-in telemetry page (docs/robot.md, "Live view"): web/ and uPlot from npm
+# (web/package-lock.json, installed into the build tree), embedded in the library at build time.
+include(cmake/npm_packages.cmake)
+glidetrack_npm_ci(web ${PROJECT_SOURCE_DIR}/web web_npm_stamp)
+set(GLIDETRACK_UPLOT_DIR ${PROJECT_BINARY_DIR}/node/web/node_modules/uplot/dist)
 set(telemetry_page_files
   "/index.html=text/html=${PROJECT_SOURCE_DIR}/web/index.html"
   "/live.js=text/javascript=${PROJECT_SOURCE_DIR}/web/live.js"
@@ -81,12 +80,7 @@ set(telemetry_page_files
   "/uPlot.iife.min.js=text/javascript=${GLIDETRACK_UPLOT_DIR}/uPlot.iife.min.js"
   "/uPlot.min.css=text/css=${GLIDETRACK_UPLOT_DIR}/uPlot.min.css")
 set(telemetry_page_inc ${GLIDETRACK_GENERATED_DIR}/telemetry_page.inc)
-set(telemetry_page_depends)
-foreach(f uPlot.iife.min.js uPlot.min.css)
-  if(EXISTS ${GLIDETRACK_UPLOT_DIR}/${f})
-    list(APPEND telemetry_page_depends ${GLIDETRACK_UPLOT_DIR}/${f})
-  endif()
-endforeach()
+set(telemetry_page_depends ${web_npm_stamp})
 add_custom_command(OUTPUT ${telemetry_page_inc}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${telemetry_page_inc} "-DFILES=${telemetry_page_files}"
           "-DMISSING_TEXT=/* uPlot was not bundled in this build: run npm ci in web/ (scripts/setup.sh) */"
@@ -167,16 +161,29 @@ if(GLIDETRACK_BUILD_TESTS)
     set_tests_properties(golden.ShippedRunsKeepTheirBytes PROPERTIES TIMEOUT 1800)
   endif()
   if(NOT CMAKE_CROSSCOMPILING)
-    # Live telemetry against clients nobody here wrote (tests/telemetry; npm ci there, as
-    # scripts/setup.sh does): Foxglove's ws-protocol client, and the live page in Chromium.
+    # Live telemetry against clients nobody here wrote (tests/telemetry, its npm packages in the
+    # build tree): Foxglove's ws-protocol client, and the live page in Chromium.
     add_test(NAME telemetry.FoxgloveClientsReadEveryMessageOfARobotRunAndOfTheTruth
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/telemetry/run_node_test.sh client $<TARGET_FILE:glidetrack_cli>
-              ${PROJECT_BINARY_DIR}/telemetry/client)
+              ${PROJECT_BINARY_DIR}/node/telemetry/node_modules ${PROJECT_BINARY_DIR}/telemetry/client)
     add_test(NAME telemetry.TheLivePageShowsTheRunInChromium
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/telemetry/run_node_test.sh page $<TARGET_FILE:glidetrack_cli>
-              ${PROJECT_BINARY_DIR}/telemetry/page)
+              ${PROJECT_BINARY_DIR}/node/telemetry/node_modules ${PROJECT_BINARY_DIR}/telemetry/page)
     set_tests_properties(telemetry.FoxgloveClientsReadEveryMessageOfARobotRunAndOfTheTruth
       telemetry.TheLivePageShowsTheRunInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+    # glidetrack export's MCAP files, read by a reader nobody here wrote: @mcap/core under Node
+    # (tests/mcap); without node or the packages (cmake/npm_packages.cmake) the test reports
+    # itself skipped.
+    glidetrack_npm_ci(mcap ${PROJECT_SOURCE_DIR}/tests/mcap mcap_npm_stamp)
+    glidetrack_npm_ci(telemetry ${PROJECT_SOURCE_DIR}/tests/telemetry telemetry_npm_stamp)
+    if(mcap_npm_stamp)
+      add_custom_target(glidetrack_node_modules ALL DEPENDS ${mcap_npm_stamp} ${telemetry_npm_stamp})
+    endif()
+    set(GLIDETRACK_NODE_DIR ${PROJECT_BINARY_DIR}/node/mcap)
+    add_test(NAME mcap.ExportedFilesReadWithMcapCore
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mcap/run_test.sh $<TARGET_FILE:glidetrack_cli>
+              ${GLIDETRACK_NODE_DIR}/node_modules ${PROJECT_BINARY_DIR}/mcap_check ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mcap.ExportedFilesReadWithMcapCore PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Installs the Debian 12 packages glidetrack needs (skips those already installed), then the npm
-# packages of the live page (web/: its chart library, embedded at build time) and of the
-# telemetry tests (tests/telemetry: the Foxglove protocol's client and a Chromium driver), each
-# pinned by its package-lock.json. GLIDETRACK_SKIP_NPM=1 leaves npm out: the live page then
-# draws no charts and the telemetry tests are skipped.
+# Installs the Debian 12 packages glidetrack needs (skips those already installed). The npm
+# packages (the live page's chart library, the Node.js tests' clients) are installed by the
+# build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -14,6 +12,11 @@ packages=(
   clang libclang-rt-14-dev
   chromium
 )
+# Node and npm for the live page's chart library and the Node.js tests (tests/mcap, tests/telemetry):
+# Debian's, unless an npm is on PATH already (a newer Node kept).
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 if [ -n "${GLIDETRACK_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$GLIDETRACK_EXTRA_PACKAGES"
   packages+=("${extra[@]}")
@@ -27,17 +30,4 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-if [ "${GLIDETRACK_SKIP_NPM:-0}" != "1" ]; then
-  if ! command -v npm >/dev/null; then
-    echo "setup: installing nodejs npm"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq --no-install-recommends nodejs npm
-  fi
-  root="$(cd "$(dirname "$0")/.." && pwd)"
-  for dir in web tests/telemetry; do
-    echo "setup: npm ci in $dir"
-    (cd "$root/$dir" && npm ci --no-audit --no-fund --loglevel=error)
-  done
 fi

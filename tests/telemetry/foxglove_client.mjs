@@ -10,9 +10,12 @@
 // Exit 0 if every check passed; prints one summary line per client.
 import fs from 'node:fs';
 import path from 'node:path';
-import WebSocket from 'ws';
-import wsProtocol from '@foxglove/ws-protocol';
-const { FoxgloveClient } = wsProtocol;
+import { createRequire } from 'node:module';
+
+// The packages come from the build tree (GLIDETRACK_NODE_MODULES, set by run_node_test.sh).
+const require = createRequire(path.join(process.env.GLIDETRACK_NODE_MODULES, 'noop.js'));
+const WebSocket = require('ws');
+const { FoxgloveClient } = require('@foxglove/ws-protocol');
 
 const [portFile, logFile, eventsFile, name, ...rest] = process.argv.slice(2);
 const sim = name === 'sim-robot';
@@ -114,15 +117,22 @@ function compare(result, log, events) {
       }
     });
   }
+  // Each pose is the position and attitude of the state row with its timestamp (the two
+  // subscriptions may start a few rows apart), and the last of each is the same row.
   const state = result.byTopic.get(p + '/state') || [], pose = result.byTopic.get(p + '/pose') || [];
-  if (pose.length !== state.length) fail(`/pose has ${pose.length} messages, /state ${state.length}`);
-  pose.forEach(({ m }, k) => {
-    const s = state[k] && state[k].m;
+  const byStamp = new Map(state.map(({ m, timestamp }) => [timestamp, m]));
+  let matched = 0;
+  pose.forEach(({ m, timestamp }, k) => {
+    if (k > 0 && !(timestamp > pose[k - 1].timestamp)) fail(`${p}/pose: timestamps not increasing at ${k}`);
+    const q = m.pose.orientation, position = m.pose.position;
+    if (Math.abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1) > 1e-12) fail(`${p}/pose: quaternion not unit`);
+    const s = byStamp.get(timestamp);
     if (!s) return;
-    const p = m.pose.position, q = m.pose.orientation;
-    if (p.x !== s.x || p.y !== s.y || p.z !== s.z) fail(`/pose position differs from /state at t = ${s.t}`);
-    if (Math.abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1) > 1e-12) fail('/pose: quaternion not unit');
+    matched += 1;
+    if (position.x !== s.x || position.y !== s.y || position.z !== s.z) fail(`${p}/pose position differs from the state at t = ${s.t}`);
   });
+  if (state.length && (matched < state.length - 10 || pose[pose.length - 1].timestamp !== state[state.length - 1].timestamp))
+    fail(`${p}/pose: ${matched} of ${pose.length} poses are rows of the ${state.length} states, or the last differs`);
   // Events: each one is a line of events.log, and the last line arrived.
   const lines = events.map((l) => l.replace(/^t=\S+ wall=\S+ /, ''));
   const got = (result.byTopic.get(p + '/events') || []).map(({ m }) => m.message);

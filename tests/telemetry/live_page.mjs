@@ -5,7 +5,11 @@
 //   node live_page.mjs PORT_FILE RUN_DIR SCREENSHOT.png
 import fs from 'node:fs';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { createRequire } from 'node:module';
+
+// The packages come from the build tree (GLIDETRACK_NODE_MODULES, set by run_node_test.sh).
+const require = createRequire(path.join(process.env.GLIDETRACK_NODE_MODULES, 'noop.js'));
+const { chromium } = require('playwright-core');
 
 const [portFile, runDir, screenshot] = process.argv.slice(2);
 const failures = [];

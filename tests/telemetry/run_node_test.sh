@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # The telemetry tests against clients nobody here wrote (ctest telemetry.*):
-#   bash run_node_test.sh client GLIDETRACK WORK_DIR   Foxglove's ws-protocol client: three
+#   bash run_node_test.sh client GLIDETRACK NODE_MODULES WORK_DIR   Foxglove's ws-protocol client: three
 #        clients and two that vanish on run-robot's telemetry, one on sim-robot's (the truth),
 #        during a stepped mission; every message checked against its schema and the logs.
-#   bash run_node_test.sh page GLIDETRACK WORK_DIR     the live page in headless Chromium during
+#   bash run_node_test.sh page GLIDETRACK NODE_MODULES WORK_DIR     the live page in headless Chromium during
 #        a paced stepped mission; its values against the log; WORK_DIR/live_page.png.
-# Exit 77 (CTest: skipped) when Node.js, the npm packages (npm ci in tests/telemetry, as
-# scripts/setup.sh does) or, for the page, Chromium are missing.
+# NODE_MODULES holds the packages of tests/telemetry/package-lock.json (the build installs them,
+# cmake/npm_packages.cmake). Exit 77 (CTest: skipped) when Node.js, those packages or, for the
+# page, Chromium are missing.
 set -euo pipefail
 mode="$1"
 glidetrack="$2"
-work="$3"
+export GLIDETRACK_NODE_MODULES="$3"
+work="$4"
 here="$(cd "$(dirname "$0")" && pwd)"
 command -v node >/dev/null || { echo "telemetry: node not found (apt-get install nodejs npm)"; exit 77; }
-[ -d "$here/node_modules/@foxglove/ws-protocol" ] || { echo "telemetry: run npm ci in $here (scripts/setup.sh)"; exit 77; }
+[ -d "$GLIDETRACK_NODE_MODULES/@foxglove/ws-protocol" ] || { echo "telemetry: $GLIDETRACK_NODE_MODULES holds no @foxglove/ws-protocol (the build runs npm ci when npm is found)"; exit 77; }
 if [ "$mode" = page ] && [ ! -x "${CHROMIUM:-/usr/bin/chromium}" ]; then
   echo "telemetry: chromium not found (apt-get install chromium)"; exit 77
 fi
