@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What live telemetry costs (docs/performance.md, "Telemetry"): the control thread's share, one
-// row handed to the server (a copy into its ring), and the server thread's, one runtime row
-// encoded as the messages of every channel.
+// What live telemetry costs the control thread (docs/performance.md, "Telemetry"): one row
+// handed to the server, a copy into its ring. The server thread's encoding of a row is
+// BM_LogMcapRowRobot (bench_mcap.cpp): the same channels.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "glidetrack/robot/robot_runtime.h"
-#include "glidetrack/robot/telemetry_channels.h"
 #include "glidetrack/robot/telemetry_server.h"
 
 using namespace glidetrack;
@@ -43,24 +42,5 @@ void BM_TelemetryRowPublish(benchmark::State& st) {
   if (server.ring_drops() > 0) st.SkipWithError("the ring overflowed: the figure would be the drop path's");
 }
 BENCHMARK(BM_TelemetryRowPublish)->Iterations(51200);
-
-// The server thread: one runtime row as the JSON messages of all its channels.
-void BM_TelemetryEncodeRow(benchmark::State& st) {
-  const TelemetryChannels c(runtime_log_columns(), "", ActuatorLimits::paper());
-  const std::vector<double> row = row_of_runtime_log();
-  std::string out;
-  out.reserve(4096);
-  std::size_t bytes = 0;
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < c.channels().size(); ++i) {
-      if (i == c.events()) continue;
-      c.encode(i, row.data(), 1766400000000000000ull, out);
-      bytes += out.size();
-    }
-    benchmark::DoNotOptimize(out.data());
-  }
-  st.counters["bytes_per_row"] = static_cast<double>(bytes) / static_cast<double>(st.iterations());
-}
-BENCHMARK(BM_TelemetryEncodeRow);
 
 }  // namespace

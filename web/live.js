@@ -11,7 +11,7 @@
   const channels = new Map();     // channel id -> {topic, kind}
   const rows = new Map();         // row time t -> merged fields of every channel at t
   const order = [];               // row times, ascending
-  let messages = 0, overruns = 0, dirty = false, limits = null, turn = null, prefix = '';
+  let messages = 0, overruns = 0, dirty = false, limits = null, turn = null, truth = false;
   const charts = {};
   const haveCharts = typeof uPlot !== 'undefined';
   const $ = (id) => document.getElementById(id);
@@ -31,10 +31,11 @@
     el.textContent = v === null || v === undefined ? 'n/a' : (typeof v === 'number' ? v.toFixed(digits) : String(v));
   }
 
+  // The channels of loop/log_mcap.h: the last segment of the topic says what a message holds
+  // (/estimate of run-robot and /plant/state of sim-robot are both the state shown).
   function kindOf(topic) {
-    const kinds = ['state', 'reference', 'command', 'actuators', 'measurements', 'failsafe', 'link', 'timing', 'events', 'pose', 'faults'];
-    for (const k of kinds) if (topic === '/' + k || topic.endsWith('/' + k)) return k;
-    return 'other';
+    const last = topic.slice(topic.lastIndexOf('/') + 1);
+    return last === 'estimate' ? 'state' : last;
   }
 
   function record(t) {
@@ -77,7 +78,6 @@
     } else if (kind === 'reference') {
       show('v-z_d', m.z_d, t, 3);
     } else if (kind === 'actuators') {
-      if (m.limits) limits = m.limits;
       if (turn === null) {
         turn = 'delta' in m ? 'delta' : ('gamma' in m ? 'gamma' : '');
         $('turn-name').textContent = turn === 'gamma' ? 'Rolling mass γ' : 'Tail δ';
@@ -88,10 +88,11 @@
     } else if (kind === 'failsafe') {
       show('v-failsafe', m.reason, t, 0);
       $('failsafe-pill').dataset.alarm = m.failsafe ? '1' : '0';
-    } else if (kind === 'link') {
-      show('v-connected', m.connected === 1 ? 'up' : 'down', t, 0);
+      if ('connected' in m) {
+        show('v-connected', m.connected === 1 ? 'up' : 'down', t, 0);
+        $('link-pill').dataset.alarm = m.connected === 1 ? '0' : '1';
+      }
       if ('owed' in m) show('v-owed', m.owed, t, 0);
-      $('link-pill').dataset.alarm = m.connected === 1 ? '0' : '1';
     } else if (kind === 'timing') {
       show('v-compute', m.compute * 1e3, t, 2);
       show('v-late', m.late * 1e3, t, 2);
@@ -117,12 +118,13 @@
           const subscriptions = [];
           for (const c of op.channels) {
             channels.set(c.id, {topic: c.topic, kind: kindOf(c.topic)});
-            if (c.topic.endsWith('/state')) prefix = c.topic.slice(0, -6);
+            if (kindOf(c.topic) === 'state') truth = c.topic.endsWith('/state');
             subscriptions.push({id: c.id, channelId: c.id});
           }
           socket.send(JSON.stringify({op: 'subscribe', subscriptions}));
         } else if (op.op === 'serverInfo') {
           document.title = 'glidetrack live: ' + op.name;
+          if (op.metadata && op.metadata.actuator_limits) limits = JSON.parse(op.metadata.actuator_limits);
         }
         return;
       }
@@ -188,7 +190,7 @@
       g.beginPath(); g.arc(X(last[0]), Y(last[1]), 4, 0, 2 * Math.PI); g.fill();
     }
     g.setLineDash([]);
-    g.fillStyle = '#1f77b4'; g.fillText((prefix === '/truth' ? 'truth' : 'estimate') + ' —', w - 150, 14);
+    g.fillStyle = '#1f77b4'; g.fillText((truth ? 'truth' : 'estimate') + ' —', w - 150, 14);
     g.fillStyle = '#d62728'; g.fillText('reference - -', w - 150, 28);
   }
 

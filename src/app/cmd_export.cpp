@@ -293,9 +293,7 @@ int run_export(const ExportOptions& opt) {
     if (!sources[i].events.empty()) events[i] = read_events(sources[i].events);
   }
   const std::vector<std::string> runtime_columns = runtime_log_columns();
-  std::vector<std::string> failsafe_names;
-  for (int code = 0; code <= static_cast<int>(FailsafeReason::kLogWrite); ++code)
-    failsafe_names.emplace_back(failsafe_reason_name(static_cast<FailsafeReason>(code)));
+  const std::vector<std::string> failsafe_names = failsafe_reason_names();
 
   // One stream per log and per events file, merged in log-time order (ties: stream order).
   struct Item {

@@ -79,7 +79,7 @@ int run_robot(const RunRobotOptions& opt) {
                      1.0 / cfg.runtime.rate);
   RobotRuntime runtime(link, cycle, cfg.runtime);
   const std::unique_ptr<TelemetryServer> telemetry =
-      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "run-robot", "", opt.quiet);
+      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "run-robot", "", true, opt.quiet);
   if (telemetry) runtime.add_observer(*telemetry);
 
   const std::filesystem::path out = prepare_output_dir(opt.out);

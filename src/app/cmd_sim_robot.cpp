@@ -50,7 +50,7 @@ int run_sim_robot(const SimRobotOptions& opt) {
   if (!opt.port_file.empty()) write_port_file(opt.port_file, server.port(), "--port-file");
   check_telemetry_options(opt.telemetry);
   const std::unique_ptr<TelemetryServer> telemetry =
-      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "sim-robot", "/truth", opt.quiet);
+      start_telemetry(opt.telemetry, cfg.vehicle.actuators, "sim-robot", "/plant", false, opt.quiet);
   if (telemetry) server.add_observer(*telemetry);
   if (!opt.quiet)
     std::cout << "sim-robot: listening on 127.0.0.1:" << server.port() << " ("

@@ -31,13 +31,15 @@ void check_telemetry_options(const TelemetryOptions& o) {
 }
 
 std::unique_ptr<TelemetryServer> start_telemetry(const TelemetryOptions& o, const ActuatorLimits& limits,
-                                                 const std::string& name, const std::string& prefix, bool quiet) {
+                                                 const std::string& name, const std::string& prefix,
+                                                 bool state_is_estimate, bool quiet) {
   if (!o.enabled()) return nullptr;
   TelemetrySettings s;
   s.bind = o.bind;
   s.port = o.port;
   s.name = name;
   s.topic_prefix = prefix;
+  s.state_is_estimate = state_is_estimate;
   std::unique_ptr<TelemetryServer> server;
   try {
     server = std::make_unique<TelemetryServer>(s, limits);

@@ -29,10 +29,12 @@ void add_telemetry_options(CLI::App* cmd, TelemetryOptions& o);
 void check_telemetry_options(const TelemetryOptions& o);
 
 /// The server the options ask for, listening, or nullptr without --telemetry-port. prefix goes
-/// before the state topics ("/truth" for the simulated robot). Prints where it listens unless
-/// quiet, and the no-authentication warning for an address that is not loopback.
+/// before every topic ("/plant" for the simulated robot's truth); state_is_estimate for a log
+/// whose state columns are an estimate (run-robot). Prints where it listens unless quiet, and
+/// the no-authentication warning for an address that is not loopback.
 std::unique_ptr<TelemetryServer> start_telemetry(const TelemetryOptions& o, const ActuatorLimits& limits,
-                                                 const std::string& name, const std::string& prefix, bool quiet);
+                                                 const std::string& name, const std::string& prefix,
+                                                 bool state_is_estimate, bool quiet);
 
 /// Writes port and a newline to path through a temporary file, so a reader sees all of it or
 /// nothing. CLI::ValidationError naming option if it cannot.

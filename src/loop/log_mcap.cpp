@@ -87,7 +87,7 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.com
 
 }  // namespace
 
-LogMcap::LogMcap(McapWriter& writer, const std::vector<std::string>& columns, LogMcapSettings settings)
+LogMcap::LogMcap(MessageSink& writer, const std::vector<std::string>& columns, LogMcapSettings settings)
     : writer_(writer), settings_(std::move(settings)), columns_(columns), n_columns_(columns.size()) {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i].empty()) throw std::invalid_argument("LogMcap: column " + std::to_string(i + 1) + " has no name");
@@ -206,7 +206,7 @@ void LogMcap::add_flat(const std::string& name, const std::string& schema, const
                   {"required", keys}};
   const std::uint16_t schema_id = writer_.add_schema(schema, "jsonschema", json_text_compact(s));
   const std::string topic = settings_.prefix + "/" + name;
-  f.id = writer_.add_channel(schema_id, topic, "json");
+  f.id = writer_.add_channel(schema_id, topic, "json", {});
   topics_.push_back(topic);
   ids_.push_back(f.id);
   flat_.push_back(std::move(f));
@@ -216,7 +216,7 @@ void LogMcap::add_pose(const std::string& name, const std::array<std::size_t, 6>
   const std::uint16_t schema_id = writer_.add_schema("foxglove.PoseInFrame", "jsonschema", pose_schema());
   const std::string topic = settings_.prefix + "/" + name;
   Pose p;
-  p.id = writer_.add_channel(schema_id, topic, "json");
+  p.id = writer_.add_channel(schema_id, topic, "json", {});
   p.at = at;
   topics_.push_back(topic);
   ids_.push_back(p.id);
@@ -272,7 +272,7 @@ void LogMcap::write_row(const double* row, std::size_t n, std::uint64_t log_time
   }
 }
 
-McapEvents::McapEvents(McapWriter& writer, const std::string& prefix) : writer_(writer), topic_(prefix + "/events") {
+McapEvents::McapEvents(MessageSink& writer, const std::string& prefix) : writer_(writer), topic_(prefix + "/events") {
   // foxglove.Log (github.com/foxglove/schemas), with its fields required.
   Json s = {{"title", "foxglove.Log"}, {"description", "A log message"}, {"type", "object"}};
   s["properties"]["timestamp"] = time_schema("Timestamp of log message");
@@ -286,7 +286,7 @@ McapEvents::McapEvents(McapWriter& writer, const std::string& prefix) : writer_(
   s["properties"]["line"] = {{"type", "integer"}, {"minimum", 0}, {"description", "Line number in the file"}};
   s["required"] = {"timestamp", "level", "message", "name", "file", "line"};
   const std::uint16_t schema_id = writer_.add_schema("foxglove.Log", "jsonschema", json_text_compact(s));
-  id_ = writer_.add_channel(schema_id, topic_, "json");
+  id_ = writer_.add_channel(schema_id, topic_, "json", {});
 }
 
 void McapEvents::write(std::uint64_t log_time, McapLogLevel level, std::string_view text, std::string_view name,
@@ -306,7 +306,7 @@ void McapEvents::write(std::uint64_t log_time, McapLogLevel level, std::string_v
   writer_.write_message(id_, log_time, log_time, text_);
 }
 
-std::uint16_t write_ned_frame(McapWriter& writer, std::uint64_t log_time) {
+std::uint16_t write_ned_frame(MessageSink& writer, std::uint64_t log_time) {
   // foxglove.FrameTransform (github.com/foxglove/schemas): the child frame's pose in the parent.
   Json s = {{"title", "foxglove.FrameTransform"},
             {"description", "A transform between two reference frames in 3D space"},
@@ -320,7 +320,7 @@ std::uint16_t write_ned_frame(McapWriter& writer, std::uint64_t log_time) {
       object_schema("foxglove.Quaternion", "Rotation component of the transform", {"x", "y", "z", "w"});
   s["required"] = {"timestamp", "parent_frame_id", "child_frame_id", "translation", "rotation"};
   const std::uint16_t schema_id = writer.add_schema("foxglove.FrameTransform", "jsonschema", json_text_compact(s));
-  const std::uint16_t id = writer.add_channel(schema_id, "/tf", "json");
+  const std::uint16_t id = writer.add_channel(schema_id, "/tf", "json", {});
   // NED in ENU: the half turn about (1, 1, 0)/sqrt(2), R = [0 1 0; 1 0 0; 0 0 -1].
   std::string text;
   begin_message(text, log_time);

@@ -22,6 +22,13 @@ const char* failsafe_reason_name(FailsafeReason r) {
   return "unknown";
 }
 
+std::vector<std::string> failsafe_reason_names() {
+  std::vector<std::string> names;
+  for (int code = 0; code <= static_cast<int>(FailsafeReason::kLogWrite); ++code)
+    names.emplace_back(failsafe_reason_name(static_cast<FailsafeReason>(code)));
+  return names;
+}
+
 void validate(const FailsafeSettings& s) {
   if (!(std::isfinite(s.sensor_timeout) && s.sensor_timeout > 0.0))
     throw std::invalid_argument("failsafe: sensor_timeout must be > 0");

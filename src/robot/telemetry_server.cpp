@@ -17,7 +17,9 @@
 #include <thread>
 
 #include "glidetrack/io/json.h"
-#include "glidetrack/robot/telemetry_channels.h"
+#include "glidetrack/io/message_sink.h"
+#include "glidetrack/loop/log_mcap.h"
+#include "glidetrack/robot/failsafe.h"
 #include "glidetrack/version.h"
 #include "telemetry_page.inc"  // kTelemetryAssets: the built-in page (generated from web/)
 
@@ -111,6 +113,22 @@ void put_le(std::string& s, std::size_t at, std::uint64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) s[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xffu);
 }
 
+// The actuator limits as JSON, for serverInfo's metadata: {"m0": {"min", "max", "rate"}, ...}.
+std::string limits_json(const ActuatorLimits& l) {
+  std::string s = "{";
+  auto add = [&](const char* name, const ChannelLimits& c) {
+    if (!c.used) return;
+    if (s.size() > 1) s += ',';
+    s += json_string(name) + R"(:{"min":)" + json_number(c.min) + R"(,"max":)" + json_number(c.max) +
+         R"(,"rate":)" + json_number(c.rate) + "}";
+  };
+  add("m0", l.m0);
+  add("rp1", l.rp1);
+  add("delta", l.delta);
+  add("gamma", l.gamma);
+  return s + "}";
+}
+
 }  // namespace
 
 void validate(const TelemetrySettings& s) {
@@ -129,8 +147,49 @@ class TelemetryServer::Impl {
   class WsSession;
   class HttpSession;
 
+  // A channel as advertised: the live side of the channels loop/log_mcap.h makes of a log.
+  struct Channel {
+    std::string topic, encoding, schema_name, schema_encoding, schema;
+  };
+  // The channels and messages of LogMcap and McapEvents, to the clients (the server thread).
+  class ClientSink : public MessageSink {
+   public:
+    explicit ClientSink(Impl& server) : server_(server) {}
+    std::uint16_t add_schema(std::string_view name, std::string_view encoding, std::string_view data) override {
+      schemas_.push_back({std::string(name), std::string(encoding), std::string(data)});
+      return static_cast<std::uint16_t>(schemas_.size());
+    }
+    std::uint16_t add_channel(std::uint16_t schema_id, std::string_view topic, std::string_view message_encoding,
+                              const McapKeyValues&) override {
+      Channel c;
+      c.topic = topic;
+      c.encoding = message_encoding;
+      if (schema_id > 0 && schema_id <= schemas_.size()) {
+        const Schema& s = schemas_[schema_id - 1u];
+        c.schema_name = s.name;
+        c.schema_encoding = s.encoding;
+        c.schema = s.data;
+      }
+      channels_.push_back(std::move(c));
+      return static_cast<std::uint16_t>(channels_.size());
+    }
+    void write_message(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t,
+                       std::string_view data) override {
+      server_.publish(channel_id - 1u, log_time, data);
+    }
+    const std::vector<Channel>& channels() const { return channels_; }
+
+   private:
+    struct Schema {
+      std::string name, encoding, data;
+    };
+    Impl& server_;
+    std::vector<Schema> schemas_;
+    std::vector<Channel> channels_;
+  };
+
   Impl(const TelemetrySettings& s, const ActuatorLimits& limits)
-      : settings_(s), limits_(limits), rows_(s.ring_rows), row_buffer_(kMaxColumns) {
+      : settings_(s), limits_json_(limits_json(limits)), rows_(s.ring_rows), row_buffer_(kMaxColumns) {
     boost::system::error_code ec;
     const net::ip::address address = net::ip::make_address(s.bind, ec);
     if (ec) throw std::runtime_error("telemetry: '" + s.bind + "' is not an IP address");
@@ -183,6 +242,7 @@ class TelemetryServer::Impl {
   void accept();
   void poll();
   void drain();
+  void publish(std::size_t channel, std::uint64_t stamp_ns, std::string_view payload);
   void shut_down();
   void linger(std::chrono::steady_clock::time_point until);
   void add(WsSession* s);
@@ -190,7 +250,9 @@ class TelemetryServer::Impl {
   bool full() const { return static_cast<int>(ws_.size()) >= settings_.max_clients; }
   std::string server_info() const;
   std::string advertise() const;
-  const TelemetryChannels* channels() const { return channels_.get(); }
+  // The channels once the run has begun (else nullptr), and the index of the events channel.
+  const std::vector<Channel>* channels() const { return sink_ ? &sink_->channels() : nullptr; }
+  std::size_t events_channel() const { return events_index_; }
   const TelemetrySettings& settings() const { return settings_; }
   void count_drop() { dropped_.fetch_add(1, std::memory_order_relaxed); }
   bool stopping() const { return stopping_; }
@@ -198,7 +260,7 @@ class TelemetryServer::Impl {
 
  private:
   TelemetrySettings settings_;
-  ActuatorLimits limits_;
+  std::string limits_json_;
   net::io_context ioc_{1};
   tcp::acceptor acceptor_{ioc_};
   net::steady_timer timer_{ioc_};
@@ -213,9 +275,12 @@ class TelemetryServer::Impl {
   std::atomic<std::uint64_t> epoch0_{0};
   std::atomic<std::uint64_t> dropped_{0}, ring_drops_{0}, sessions_total_{0};
   std::atomic<int> clients_{0};
-  std::unique_ptr<TelemetryChannels> channels_;
+  std::unique_ptr<ClientSink> sink_;
+  std::unique_ptr<LogMcap> log_;
+  std::unique_ptr<McapEvents> events_out_;
+  std::size_t events_index_ = 0;
+  std::size_t columns_n_ = 0;
   std::vector<double> row_buffer_;
-  std::string message_;
   std::set<WsSession*> ws_;
   std::deque<std::pair<std::uint64_t, std::string>> event_history_;  // the last kEventHistory events
   bool stopping_ = false;
@@ -237,7 +302,7 @@ class TelemetryServer::Impl::WsSession : public std::enable_shared_from_this<WsS
   }
 
   // Sends the data of channel `channel` (an index of channels()) if subscribed.
-  void send_data(std::size_t channel, std::uint64_t stamp_ns, const std::string& payload) {
+  void send_data(std::size_t channel, std::uint64_t stamp_ns, std::string_view payload) {
     if (channel >= subscription_.size() || subscription_[channel] < 0) return;
     std::string frame(13 + payload.size(), '\0');
     frame[0] = 0x01;
@@ -262,7 +327,7 @@ class TelemetryServer::Impl::WsSession : public std::enable_shared_from_this<WsS
     registered_ = true;
     send_text(server_.server_info());
     if (server_.channels()) {
-      advertised(server_.channels()->channels().size());
+      advertised(server_.channels()->size());
       send_text(server_.advertise());
     }
     read();
@@ -292,7 +357,7 @@ class TelemetryServer::Impl::WsSession : public std::enable_shared_from_this<WsS
         }
         subscription_[channel - 1] = static_cast<long long>(id);
         // A late client sees the run's events so far.
-        if (server_.channels() && channel - 1 == server_.channels()->events())
+        if (server_.channels() && channel - 1 == server_.events_channel())
           for (const auto& [ns, payload] : server_.event_history()) send_data(channel - 1, ns, payload);
       }
       return;
@@ -426,39 +491,47 @@ void TelemetryServer::Impl::poll() {
 }
 
 void TelemetryServer::Impl::drain() {
-  if (!channels_ && columns_ready_.load(std::memory_order_acquire)) {
+  if (!sink_ && columns_ready_.load(std::memory_order_acquire)) {
     std::lock_guard<std::mutex> lock(columns_mutex_);
-    channels_ = std::make_unique<TelemetryChannels>(columns_, settings_.topic_prefix, limits_);
+    sink_ = std::make_unique<ClientSink>(*this);
+    LogMcapSettings ls;
+    ls.prefix = settings_.topic_prefix;
+    ls.state_is_estimate = settings_.state_is_estimate;
+    ls.failsafe_names = failsafe_reason_names();
+    log_ = std::make_unique<LogMcap>(*sink_, columns_, ls);
+    events_out_ = std::make_unique<McapEvents>(*sink_, settings_.topic_prefix);
+    events_index_ = sink_->channels().size() - 1;
+    columns_n_ = columns_.size();
     const std::string text = advertise();
     for (WsSession* s : ws_) {
-      s->advertised(channels_->channels().size());
+      s->advertised(sink_->channels().size());
       s->send_text(text);
     }
   }
-  if (!channels_) return;
+  if (!sink_) return;
   const std::uint64_t epoch0 = epoch0_.load(std::memory_order_relaxed);
-  const long t_column = channels_->column("t");
   std::size_t n = 0;
   while (const double* row = rows_.front(n)) {
     // Copy out first: the ring slot is free for the control thread once released.
     std::memcpy(row_buffer_.data(), row, n * sizeof(double));
     rows_.release();
-    const std::uint64_t ns = stamp(epoch0, t_column >= 0 ? row_buffer_[static_cast<std::size_t>(t_column)] : 0.0);
-    const std::size_t channels = channels_->channels().size();
-    for (std::size_t i = 0; i < channels; ++i) {
-      if (i == channels_->events() || ws_.empty()) continue;
-      channels_->encode(i, row_buffer_.data(), ns, message_);
-      for (WsSession* s : ws_) s->send_data(i, ns, message_);
-    }
+    if (ws_.empty() || n != columns_n_) continue;
+    // The first column of every log is t (loop/log_layout.h).
+    log_->write_row(row_buffer_.data(), n, stamp(epoch0, row_buffer_[0]));
   }
   while (const EventSlot* e = events_.front()) {
     const std::string text(e->text, e->length);
     const double t = e->t;
     events_.release();
-    const std::uint64_t ns = stamp(epoch0, t);
-    channels_->encode_event(text, ns, message_);
-    for (WsSession* s : ws_) s->send_data(channels_->events(), ns, message_);
-    event_history_.emplace_back(ns, message_);
+    const McapLogLevel level = text.rfind("failsafe", 0) == 0 ? McapLogLevel::kError : McapLogLevel::kInfo;
+    events_out_->write(stamp(epoch0, t), level, text, settings_.name, "", 0);
+  }
+}
+
+void TelemetryServer::Impl::publish(std::size_t channel, std::uint64_t stamp_ns, std::string_view payload) {
+  for (WsSession* s : ws_) s->send_data(channel, stamp_ns, payload);
+  if (channel == events_index_) {
+    event_history_.emplace_back(stamp_ns, std::string(payload));
     if (event_history_.size() > kEventHistory) event_history_.pop_front();
   }
 }
@@ -500,18 +573,20 @@ void TelemetryServer::Impl::remove(WsSession* s) {
 std::string TelemetryServer::Impl::server_info() const {
   return R"({"op":"serverInfo","name":)" + json_string(settings_.name) +
          R"(,"capabilities":[],"metadata":{"glidetrack_version":)" + json_string(GLIDETRACK_VERSION_STRING) +
-         R"(,"time_base":"message time = UTC time of the run's first row + the row's t"},"sessionId":)" +
+         R"(,"time_base":"message time = UTC time of the run's first row + the row's t","actuator_limits":)" +
+         json_string(limits_json_) + R"(},"sessionId":)" +
          json_string(session_id_) + "}";
 }
 
 std::string TelemetryServer::Impl::advertise() const {
   std::string s = R"({"op":"advertise","channels":[)";
-  const auto& channels = channels_->channels();
+  const std::vector<Channel>& channels = sink_->channels();
   for (std::size_t i = 0; i < channels.size(); ++i) {
+    const Channel& c = channels[i];
     if (i > 0) s += ',';
-    s += R"({"id":)" + std::to_string(i + 1) + R"(,"topic":)" + json_string(channels[i].topic) +
-         R"(,"encoding":"json","schemaName":)" + json_string(channels[i].schema_name) + R"(,"schema":)" +
-         json_string(channels[i].schema) + R"(,"schemaEncoding":"jsonschema"})";
+    s += R"({"id":)" + std::to_string(i + 1) + R"(,"topic":)" + json_string(c.topic) + R"(,"encoding":)" +
+         json_string(c.encoding) + R"(,"schemaName":)" + json_string(c.schema_name) + R"(,"schema":)" +
+         json_string(c.schema) + R"(,"schemaEncoding":)" + json_string(c.schema_encoding) + "}";
   }
   return s + "]}";
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Live telemetry (robot/telemetry_channels.h, robot/telemetry_server.h): the channels a log maps
+// Live telemetry (robot/telemetry_server.h): the channels a log maps
 // onto, the Foxglove WebSocket protocol as a client sees it, clients that stall, crowd in or
 // vanish, and the publisher's side that must never wait or allocate. The protocol is checked
 // against a client nobody here wrote in tests/telemetry (ctest telemetry.*).
@@ -14,9 +14,10 @@
 #include <set>
 #include <thread>
 
-#include "glidetrack/model/kinematics.h"
 #include "glidetrack/robot/robot_runtime.h"
-#include "glidetrack/robot/telemetry_channels.h"
+#include "glidetrack/io/mcap_writer.h"
+#include "glidetrack/loop/log_mcap.h"
+#include "glidetrack/robot/failsafe.h"
 #include "glidetrack/robot/telemetry_server.h"
 #include "robot_configs.h"
 #include "robot_test_util.h"
@@ -36,12 +37,6 @@ std::vector<double> runtime_row(double t) {
   std::vector<double> row(runtime_log_columns().size());
   for (std::size_t i = 0; i < row.size(); ++i) row[i] = t + 1.0 / 3.0 + 0.01 * static_cast<double>(i);
   return row;
-}
-
-long column(const std::string& name) {
-  const auto c = runtime_log_columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  return it == c.end() ? -1 : static_cast<long>(it - c.begin());
 }
 
 // A Foxglove client on Beast, every wait bounded.
@@ -157,6 +152,7 @@ bool eventually(Pred pred, double timeout_s = 10.0) {
 TelemetrySettings loopback() {
   TelemetrySettings s;
   s.port = 0;
+  s.state_is_estimate = true;  // the runtime's log
   return s;
 }
 
@@ -176,96 +172,52 @@ std::string http_get(int port, const std::string& target, int& status) {
 
 }  // namespace
 
-// --- The channels -------------------------------------------------------------------------
+// --- The channels are those of glidetrack export --------------------------------------------
 
-TEST(TelemetryChannels, TheRuntimeLogMapsOntoEveryChannel) {
-  const TelemetryChannels c(runtime_log_columns(), "", ActuatorLimits::paper());
+TEST(TelemetryServer, AdvertisesTheChannelsAndSchemasThatExportWritesToMcap) {
+  // Given the runtime log's channels as LogMcap writes them into an MCAP file
+  const std::string dir = fresh_dir("telemetry_channels");
+  McapWriter writer(dir + "/log.mcap");
+  LogMcapSettings ls;
+  ls.state_is_estimate = true;
+  ls.failsafe_names = failsafe_reason_names();
+  const LogMcap recorded(writer, runtime_log_columns(), ls);
+  const McapEvents events(writer, "");
+  // When a client asks the telemetry server of the same log for its channels
+  TelemetrySettings s = loopback();
+  TelemetryServer server(s, ActuatorLimits::paper());
+  server.begin(runtime_log_columns());
+  Client client(server.port());
+  ASSERT_TRUE(client.open());
+  const json info = client.read_json();
+  const json adv = client.read_json();
+  // Then they are the same topics, in the same order, each JSON with a JSON Schema
+  ASSERT_EQ(adv.value("op", ""), "advertise");
   std::vector<std::string> topics;
-  for (const TelemetryChannel& ch : c.channels()) topics.push_back(ch.topic);
-  EXPECT_EQ(topics, (std::vector<std::string>{"/pose", "/state", "/reference", "/command", "/actuators", "/measurements",
-                                              "/failsafe", "/link", "/timing", "/events"}));
-  EXPECT_EQ(c.channels()[c.events()].schema_name, "foxglove.Log");
-  EXPECT_EQ(c.channels()[0].schema_name, "foxglove.PoseInFrame");
-}
-
-TEST(TelemetryChannels, AMessageHoldsItsRowsValuesExactlyNanAsNullAndWhatItsSchemaRequires) {
-  // Given a runtime row with a reply that was not valid (NaN)
-  const TelemetryChannels c(runtime_log_columns(), "", ActuatorLimits::paper());
-  std::vector<double> row = runtime_row(12.5);
-  row[static_cast<std::size_t>(column("meas_depth"))] = std::nan("");
-  row[static_cast<std::size_t>(column("failsafe"))] = 3.0;
-  std::string out;
-  for (std::size_t i = 0; i < c.channels().size(); ++i) {
-    if (i == c.events()) continue;
-    const TelemetryChannel& ch = c.channels()[i];
-    // When the channel's message is encoded
-    c.encode(i, row.data(), 1234567890123456789ull, out);
-    const json m = json::parse(out, nullptr, false);
-    const json schema = json::parse(ch.schema, nullptr, false);
-    // Then it is JSON with every field its schema requires, each the row's value
-    ASSERT_FALSE(m.is_discarded()) << ch.topic << ": " << out;
-    ASSERT_FALSE(schema.is_discarded()) << ch.topic;
-    for (const json& r : schema["required"]) EXPECT_TRUE(m.contains(r.get<std::string>())) << ch.topic << " " << r;
-    for (std::size_t k = 0; k < ch.fields.size(); ++k) {
-      const double v = row[ch.columns[k]];
-      if (ch.kind == TelemetryChannel::Kind::kPose) continue;
-      if (std::isnan(v)) {
-        EXPECT_TRUE(m[ch.fields[k]].is_null()) << ch.topic << " " << ch.fields[k];
-      } else {
-        EXPECT_EQ(m[ch.fields[k]].get<double>(), v) << ch.topic << " " << ch.fields[k];
-      }
-    }
+  for (const json& c : adv["channels"]) {
+    topics.push_back(c["topic"]);
+    EXPECT_EQ(c["encoding"], "json");
+    EXPECT_EQ(c["schemaEncoding"], "jsonschema");
+    EXPECT_FALSE(json::parse(c["schema"].get<std::string>(), nullptr, false).is_discarded()) << c["topic"];
   }
-  c.encode(6, row.data(), 0, out);
-  EXPECT_EQ(json::parse(out)["reason"], "sensor_timeout");
-  c.encode(4, row.data(), 0, out);
-  EXPECT_EQ(json::parse(out)["limits"]["m0"]["max"].get<double>(), ActuatorLimits::paper().m0.max);
-}
-
-TEST(TelemetryChannels, ThePoseIsThePositionAndTheEulerAnglesAsAQuaternion) {
-  const TelemetryChannels c(runtime_log_columns(), "", ActuatorLimits::paper());
-  std::vector<double> row = runtime_row(1.0);
-  const double phi = 0.3, theta = -0.4, psi = 2.9;
-  row[static_cast<std::size_t>(column("phi"))] = phi;
-  row[static_cast<std::size_t>(column("theta"))] = theta;
-  row[static_cast<std::size_t>(column("psi"))] = psi;
-  std::string out;
-  c.encode(0, row.data(), 3000000001ull, out);
-  const json m = json::parse(out);
-  EXPECT_EQ(m["timestamp"]["sec"], 3);
-  EXPECT_EQ(m["timestamp"]["nsec"], 1);
-  EXPECT_EQ(m["frame_id"], "ned");
-  EXPECT_EQ(m["pose"]["position"]["z"].get<double>(), row[static_cast<std::size_t>(column("z"))]);
-  const json& q = m["pose"]["orientation"];
-  const Eigen::Quaterniond expected(rotation_ib(phi, theta, psi));
-  const double sign = expected.w() * q["w"].get<double>() < 0.0 ? -1.0 : 1.0;
-  EXPECT_NEAR(sign * q["w"].get<double>(), expected.w(), 1e-14);
-  EXPECT_NEAR(sign * q["x"].get<double>(), expected.x(), 1e-14);
-  EXPECT_NEAR(sign * q["y"].get<double>(), expected.y(), 1e-14);
-  EXPECT_NEAR(sign * q["z"].get<double>(), expected.z(), 1e-14);
-}
-
-TEST(TelemetryChannels, ThePlantLogIsTheTruthUnderItsPrefix) {
-  const std::vector<std::string> plant = {"t",  "x",  "y",  "z",  "phi", "theta", "psi", "v1", "v2",
-                                          "v3", "w1", "w2", "w3", "m0",  "rp1",   "delta", "m0_cmd",
-                                          "rp1_cmd", "delta_cmd", "mass_pct_cmd", "faults", "clients"};
-  const TelemetryChannels c(plant, "/truth", ActuatorLimits::paper());
-  std::set<std::string> topics;
-  for (const TelemetryChannel& ch : c.channels()) topics.insert(ch.topic);
-  EXPECT_EQ(topics, (std::set<std::string>{"/truth/pose", "/truth/state", "/command", "/truth/actuators",
-                                           "/truth/faults", "/truth/events"}));
+  std::vector<std::string> expected = recorded.topics();
+  expected.push_back(events.topic());
+  EXPECT_EQ(topics, expected);
+  // and serverInfo carries the actuator limits for the page
+  const json limits = json::parse(info["metadata"]["actuator_limits"].get<std::string>());
+  EXPECT_EQ(limits["m0"]["max"].get<double>(), ActuatorLimits::paper().m0.max);
 }
 
 // --- The server ---------------------------------------------------------------------------
 
 TEST(TelemetryServer, AClientGetsServerInfoTheChannelsAndEveryRowItSubscribedTo) {
-  // Given a server whose run has begun, and a client that subscribes to /state
+  // Given a server whose run has begun, and a client that subscribes to /estimate
   TelemetryServer server(loopback(), ActuatorLimits::paper());
   server.begin(runtime_log_columns());
   Client client(server.port());
   ASSERT_TRUE(client.open());
-  const auto ids = client.handshake_and_subscribe({"/state"});
-  ASSERT_EQ(ids.count("/state"), 1u);
+  const auto ids = client.handshake_and_subscribe({"/estimate"});
+  ASSERT_EQ(ids.count("/estimate"), 1u);
   ASSERT_TRUE(eventually([&] { return server.clients() == 1; }));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the subscription is read
   // When 50 rows are published
@@ -279,7 +231,7 @@ TEST(TelemetryServer, AClientGetsServerInfoTheChannelsAndEveryRowItSubscribedTo)
     ASSERT_TRUE(binary);
     Data d;
     ASSERT_TRUE(parse_data(frame, d));
-    EXPECT_EQ(d.subscription, static_cast<std::uint32_t>(ids.at("/state") + 100));
+    EXPECT_EQ(d.subscription, static_cast<std::uint32_t>(ids.at("/estimate") + 100));
     EXPECT_EQ(d.message["t"].get<double>(), runtime_row(0.1 * k)[0]);
     if (k == 0) first = d.stamp;
     EXPECT_EQ(d.stamp - first, static_cast<std::uint64_t>(std::llround((runtime_row(0.1 * k)[0] - runtime_row(0)[0]) * 1e9)));
@@ -403,7 +355,7 @@ TEST(TelemetryServer, TenClientsAtOnceAndClientsThatVanishLeaveTheOthersWhole) {
   for (int i = 0; i < 10; ++i) {
     clients.push_back(std::make_unique<Client>(server.port()));
     ASSERT_TRUE(clients.back()->open());
-    clients.back()->handshake_and_subscribe({"/state", "/timing"});
+    clients.back()->handshake_and_subscribe({"/estimate", "/timing"});
   }
   for (int i = 0; i < 4; ++i) {
     vanishing.push_back(std::make_unique<Client>(server.port()));

@@ -91,16 +91,18 @@ const same = (a, b) => (Number.isNaN(b) ? a === null : a === b);
 function compare(result, log, events) {
   const col = (name) => log.header.indexOf(name);
   const it = col('t');
+  // The channels of loop/log_mcap.h, as glidetrack export writes them.
   const topics = sim
-    ? ['/truth/pose', '/truth/state', '/command', '/truth/actuators', '/truth/faults', '/truth/events']
-    : ['/pose', '/state', '/reference', '/command', '/actuators', '/measurements', '/failsafe', '/link', '/timing', '/events'];
-  const p = sim ? '/truth' : '';
+    ? ['/plant/state', '/plant/state/pose', '/plant/command', '/plant/actuators', '/plant/events']
+    : ['/estimate', '/estimate/pose', '/reference', '/command', '/actuators', '/measurements', '/failsafe', '/timing', '/events'];
+  const p = sim ? '/plant' : '';
+  const stateTopic = sim ? '/plant/state' : '/estimate';
   if (!result.serverInfo || result.serverInfo.name !== name) fail('serverInfo name: ' + JSON.stringify(result.serverInfo));
   for (const t of topics) if (!result.byTopic.has(t)) fail('channel not advertised: ' + t);
   const summary = {};
   for (const [topic, list] of result.byTopic) {
     summary[topic] = list.length;
-    if (topic === p + '/events' || topic === p + '/pose' || list.length === 0) continue;
+    if (topic === p + '/events' || topic.endsWith('/pose') || list.length === 0) continue;
     // The rows from the first one received to the end of the log, every one, in order, equal.
     const first = log.rows.findIndex((r) => r[it] === list[0].m.t);
     if (first < 0) { fail(`${topic}: t = ${list[0].m.t} is no row of the log`); continue; }
@@ -110,7 +112,7 @@ function compare(result, log, events) {
       const row = log.rows[first + k];
       if (!row) return;
       for (const [field, value] of Object.entries(m)) {
-        if (field === 'reason' || field === 'limits') continue;
+        if (field === 'reason' || field === 'timestamp') continue;
         const j = col(field);
         if (j < 0) fail(`${topic}: field ${field} is no column`);
         else if (!same(value, row[j])) fail(`${topic}: ${field} = ${value} at t = ${m.t}, the log has ${row[j]}`);
@@ -119,20 +121,20 @@ function compare(result, log, events) {
   }
   // Each pose is the position and attitude of the state row with its timestamp (the two
   // subscriptions may start a few rows apart), and the last of each is the same row.
-  const state = result.byTopic.get(p + '/state') || [], pose = result.byTopic.get(p + '/pose') || [];
+  const state = result.byTopic.get(stateTopic) || [], pose = result.byTopic.get(stateTopic + '/pose') || [];
   const byStamp = new Map(state.map(({ m, timestamp }) => [timestamp, m]));
   let matched = 0;
   pose.forEach(({ m, timestamp }, k) => {
-    if (k > 0 && !(timestamp > pose[k - 1].timestamp)) fail(`${p}/pose: timestamps not increasing at ${k}`);
+    if (k > 0 && !(timestamp > pose[k - 1].timestamp)) fail(`${stateTopic}/pose: timestamps not increasing at ${k}`);
     const q = m.pose.orientation, position = m.pose.position;
-    if (Math.abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1) > 1e-12) fail(`${p}/pose: quaternion not unit`);
+    if (Math.abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1) > 1e-12) fail(`${stateTopic}/pose: quaternion not unit`);
     const s = byStamp.get(timestamp);
     if (!s) return;
     matched += 1;
-    if (position.x !== s.x || position.y !== s.y || position.z !== s.z) fail(`${p}/pose position differs from the state at t = ${s.t}`);
+    if (position.x !== s.x || position.y !== s.y || position.z !== s.z) fail(`${stateTopic}/pose position differs from the state at t = ${s.t}`);
   });
   if (state.length && (matched < state.length - 10 || pose[pose.length - 1].timestamp !== state[state.length - 1].timestamp))
-    fail(`${p}/pose: ${matched} of ${pose.length} poses are rows of the ${state.length} states, or the last differs`);
+    fail(`${stateTopic}/pose: ${matched} of ${pose.length} poses are rows of the ${state.length} states, or the last differs`);
   // Events: each one is a line of events.log, and the last line arrived.
   const lines = events.map((l) => l.replace(/^t=\S+ wall=\S+ /, ''));
   const got = (result.byTopic.get(p + '/events') || []).map(({ m }) => m.message);

@@ -41,11 +41,10 @@
 #include <vector>
 
 #include "glidetrack/io/crc32.h"
+#include "glidetrack/io/message_sink.h"
 
 namespace glidetrack {
 
-/// A Map<string, string> of the specification, in the order given.
-using McapKeyValues = std::vector<std::pair<std::string, std::string>>;
 
 struct McapWriterSettings {
   /// Header.profile: "" as no well-known profile (ros1, ros2) covers JSON messages.
@@ -57,26 +56,26 @@ struct McapWriterSettings {
   std::size_t chunk_bytes = std::size_t{1} << 20;
 };
 
-class McapWriter {
+class McapWriter : public MessageSink {
  public:
   /// Creates `path` (replacing it) and writes the magic and the Header at once. Throws
   /// std::runtime_error if it cannot be opened, LogWriteError if it cannot be written, and
   /// std::invalid_argument for settings out of range.
   McapWriter(const std::string& path, McapWriterSettings settings = {});
   /// close()s the file if it is open; an error here is not reported (call close() to see it).
-  ~McapWriter();
+  ~McapWriter() override;
   McapWriter(const McapWriter&) = delete;
   McapWriter& operator=(const McapWriter&) = delete;
 
   /// Adds a Schema record and returns its id (1, 2, ...). A schema identical to one added
   /// before (name, encoding and data) returns that one's id. `encoding` is a well-known schema
   /// encoding, e.g. "jsonschema", and `data` the schema in it.
-  std::uint16_t add_schema(std::string_view name, std::string_view encoding, std::string_view data);
+  std::uint16_t add_schema(std::string_view name, std::string_view encoding, std::string_view data) override;
   /// Adds a Channel record and returns its id (1, 2, ...). schema_id: an id add_schema() gave, or
   /// 0 for none; message_encoding: e.g. "json". std::invalid_argument for an unknown schema id
   /// or past 65535 channels.
   std::uint16_t add_channel(std::uint16_t schema_id, std::string_view topic, std::string_view message_encoding,
-                            const McapKeyValues& metadata = {});
+                            const McapKeyValues& metadata = {}) override;
   /// Adds a Metadata record (e.g. what the file was made from), indexed in the summary.
   void add_metadata(std::string_view name, const McapKeyValues& metadata);
 
@@ -86,7 +85,7 @@ class McapWriter {
   /// the chunk is full. std::invalid_argument for an unknown channel; LogWriteError if writing
   /// a full chunk fails (or failed before).
   void write_message(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
-                     std::string_view data);
+                     std::string_view data) override;
   /// Ends the open chunk, if it holds a message, and writes it with its message indexes.
   /// LogWriteError on failure.
   void flush();

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A log's rows as MCAP messages (io/mcap_writer.h), for Foxglove and PlotJuggler: one channel
+// A log's rows as MCAP messages (to a file, io/mcap_writer.h, or to live clients,
+// robot/telemetry_server.h, through io/message_sink.h), for Foxglove and PlotJuggler: one channel
 // per group of columns of the log layout (loop/log_layout.h), JSON-encoded (message encoding
 // "json"), each with a JSON Schema (schema encoding "jsonschema"). The channels a log gets
 // follow from its columns, so any log -- simulate, a study's run, a mission, the robot
@@ -43,7 +44,7 @@
 #include <string_view>
 #include <vector>
 
-#include "glidetrack/io/mcap_writer.h"
+#include "glidetrack/io/message_sink.h"
 
 namespace glidetrack {
 
@@ -64,7 +65,7 @@ class LogMcap {
   /// Adds the channels that `columns` (the log's header, in order) feed to `writer`, with
   /// their schemas (shared by channels of identical schema). std::invalid_argument if a column
   /// name is empty or repeated.
-  LogMcap(McapWriter& writer, const std::vector<std::string>& columns, LogMcapSettings settings = {});
+  LogMcap(MessageSink& writer, const std::vector<std::string>& columns, LogMcapSettings settings = {});
 
   /// One message on every channel for one row of n == columns.size() values, at log and
   /// publish time log_time [ns]. Allocates nothing once its text buffer has grown to the
@@ -94,7 +95,7 @@ class LogMcap {
                 const std::vector<std::size_t>& columns);
   void add_pose(const std::string& name, const std::array<std::size_t, 6>& at);
 
-  McapWriter& writer_;
+  MessageSink& writer_;
   LogMcapSettings settings_;
   std::vector<std::string> columns_;
   std::size_t n_columns_ = 0;
@@ -113,7 +114,7 @@ enum class McapLogLevel : int { kDebug = 1, kInfo = 2, kWarning = 3, kError = 4,
 /// Foxglove's Log panel shows them.
 class McapEvents {
  public:
-  McapEvents(McapWriter& writer, const std::string& prefix);
+  McapEvents(MessageSink& writer, const std::string& prefix);
   /// One event at log_time [ns]: its text, level, the process that wrote it (`name`, e.g.
   /// "run-robot") and where it came from (file and line; "" and 0 for a live event).
   void write(std::uint64_t log_time, McapLogLevel level, std::string_view text, std::string_view name,
@@ -121,7 +122,7 @@ class McapEvents {
   const std::string& topic() const { return topic_; }
 
  private:
-  McapWriter& writer_;
+  MessageSink& writer_;
   std::uint16_t id_ = 0;
   std::string topic_;
   std::string text_;
@@ -130,6 +131,6 @@ class McapEvents {
 /// Adds the channel "/tf" (foxglove.FrameTransform) and writes on it, at log_time [ns], the
 /// frame "ned" in the frame "world" (ENU): the rotation taking NED to ENU, (x, y, z) ->
 /// (y, x, -z). Returns the channel id.
-std::uint16_t write_ned_frame(McapWriter& writer, std::uint64_t log_time);
+std::uint16_t write_ned_frame(MessageSink& writer, std::uint64_t log_time);
 
 }  // namespace glidetrack

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "glidetrack/estimation/tank.h"
 #include "glidetrack/model/state.h"
@@ -40,6 +41,8 @@ enum class FailsafeReason : int {
 /// "none", "connection_lost", "non_finite_measurement", "sensor_timeout", "outside_tank",
 /// "non_finite_command", "signal", "clock", "log_write".
 const char* failsafe_reason_name(FailsafeReason r);
+/// The name of every code, in code order (index = code): what a log's failsafe column means.
+std::vector<std::string> failsafe_reason_names();
 
 struct FailsafeSettings {
   double sensor_timeout = 0.5;  ///< longest gap between valid replies of a required channel [s], > 0

@@ -8,8 +8,9 @@
 //
 // Threads: the control thread calls row() and event() (RowObserver), which copy into
 // preallocated rings and return; nothing there blocks or allocates. The server's own thread
-// drains the rings every poll_period, encodes each row once per channel (telemetry_channels.h)
-// and queues it to every client subscribed to it. A client's queue is bounded (queue_bytes): a
+// drains the rings every poll_period, encodes each row once per channel -- the channels and
+// schemas of loop/log_mcap.h, the same as `glidetrack export` writes to MCAP -- and queues it to
+// every client subscribed to it. A client's queue is bounded (queue_bytes): a
 // slow or stalled client loses messages (counted in dropped()), never delays a control cycle
 // or another client. Rows the server thread has not drained when the ring is full are lost too
 // (ring_drops()).
@@ -30,7 +31,8 @@ struct TelemetrySettings {
   std::string bind = "127.0.0.1";     ///< address to listen on; loopback unless asked otherwise
   int port = 8765;                    ///< TCP port; 0 picks a free one
   std::string name = "glidetrack";    ///< serverInfo name
-  std::string topic_prefix;           ///< before the state, pose and actuator topics ("/truth")
+  std::string topic_prefix;           ///< before every topic ("/plant" for the simulated robot's truth)
+  bool state_is_estimate = false;     ///< the log's state columns are an estimate (run-robot)
   int max_clients = 16;               ///< more are refused with HTTP 503, >= 1
   std::size_t queue_bytes = 4u << 20; ///< most bytes queued to one client [B]
   std::size_t ring_rows = 1024;       ///< rows between two polls of the server thread, >= 2
@@ -44,7 +46,7 @@ void validate(const TelemetrySettings& s);
 class TelemetryServer : public RowObserver {
  public:
   /// Listens at once (throws std::runtime_error naming the address if it cannot) and starts
-  /// the server thread. limits go into every actuators message.
+  /// the server thread. limits go into serverInfo's metadata (actuator_limits, JSON).
   TelemetryServer(const TelemetrySettings& settings, const ActuatorLimits& limits);
   /// stop().
   ~TelemetryServer() override;
