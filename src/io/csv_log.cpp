@@ -24,8 +24,38 @@ namespace {
 constexpr std::size_t kBufferBytes = 64 * 1024;
 }  // namespace
 
-CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), n_columns_(columns.size()) {
+namespace {
+
+// fdatasync(2), retried on EINTR; a file that cannot be synced (a pipe, a terminal) counts as
+// synced, since there is no storage behind it to sync to.
+int sync_fd(int fd) {
+  int rc;
+  do rc = ::fdatasync(fd);
+  while (rc != 0 && errno == EINTR);
+  if (rc != 0 && errno == EINVAL) return 0;
+  return rc == 0 ? 0 : errno;
+}
+
+// A new file survives a power cut once its directory entry does: syncs the directory of path.
+int sync_directory_of(const std::string& path) {
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return errno;
+  int rc;
+  do rc = ::fsync(fd);
+  while (rc != 0 && errno == EINTR);
+  const int err = rc == 0 || errno == EINVAL ? 0 : errno;
+  ::close(fd);
+  return err;
+}
+
+}  // namespace
+
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns, LogPolicy policy)
+    : path_(path), n_columns_(columns.size()), policy_(policy) {
+  if (policy_.sync_every < 0 || policy_.sync_every > kMaxSyncEvery)
+    throw std::invalid_argument("CsvLog: sync_every must be in [0, " + std::to_string(kMaxSyncEvery) + "]");
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
   std::string header;
@@ -37,9 +67,18 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
   buffer_.assign(std::max<std::size_t>(kBufferBytes, header.size() + 2 * max_row_bytes(n_columns_) + 2), '\0');
   std::copy(header.begin(), header.end(), buffer_.begin());
   used_ = header.size();
-  // Written at once: a log that cannot be written fails before the run starts.
+  // Written at once: a log that cannot be written fails before the run starts. A synced log
+  // starts with its header and its directory entry on storage.
   try {
     write_buffer();
+    if (policy_.sync_every > 0) {
+      sync_file();
+      if (const int err = sync_directory_of(path_); err != 0) {
+        failed_ = true;
+        error_ = "cannot sync the directory of " + path_ + ": " + std::strerror(err);
+        throw LogWriteError(error_);
+      }
+    }
   } catch (...) {
     ::close(fd_);
     fd_ = -1;
@@ -102,6 +141,18 @@ void CsvLog::write_buffer() {
   rows_buffered_ = 0;
 }
 
+void CsvLog::sync_file() {
+  if (failed_) throw LogWriteError(error_);
+  if (const int err = sync_fd(fd_); err != 0) {
+    // The rows are in the file, which stays valid to its last row; whether they reached the
+    // storage is not known.
+    failed_ = true;
+    error_ = "cannot sync " + path_ + " to storage: " + std::strerror(err);
+    throw LogWriteError(error_);
+  }
+  rows_synced_ = rows_written_;
+}
+
 void CsvLog::write_row(const double* values, std::size_t n) {
   if (n != n_columns_) throw std::invalid_argument("CsvLog::write_row: wrong number of values");
   if (failed_) throw LogWriteError(error_);
@@ -117,15 +168,27 @@ void CsvLog::write_row(const double* values, std::size_t n) {
   used_ = static_cast<std::size_t>(p - buffer_.data());
   ++rows_;
   ++rows_buffered_;
+  if (policy_.write_every_row) write_buffer();
+  if (policy_.sync_every > 0 && rows_ - rows_synced_ >= policy_.sync_every) {
+    write_buffer();
+    sync_file();
+  }
 }
 
 void CsvLog::flush() {
   if (fd_ >= 0) write_buffer();
 }
 
+void CsvLog::sync() {
+  if (fd_ < 0) return;
+  write_buffer();
+  sync_file();
+}
+
 void CsvLog::close() {
   if (fd_ < 0) return;
   write_buffer();
+  if (policy_.sync_every > 0) sync_file();
   const int rc = ::close(fd_);
   fd_ = -1;
   if (rc != 0 && errno != EINTR) {

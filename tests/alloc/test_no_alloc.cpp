@@ -170,6 +170,26 @@ TEST(NoAllocation, CsvLogWriteRow) {
   std::remove(path.c_str());
 }
 
+TEST(NoAllocation, CsvLogWriteRowOfARobotLog) {
+  // Given the robot runtime's policy: every row written at once, a sync every 10 rows
+  const std::string path = ::testing::TempDir() + "glidetrack_alloc_durable_log.csv";
+  CsvLog log(path, std::vector<std::string>(68, "c"), LogPolicy{true, 10});
+  std::array<double, 68> row{};
+  log.write_row(row.data(), row.size());
+  // When 100 rows are written, then nothing is allocated, and every row is in the file
+  const long before = allocations();
+  for (int i = 0; i < 100; ++i) {
+    row[0] = 0.1 * i;
+    row[7] = -1.0 / (i + 1);
+    log.write_row(row.data(), row.size());
+  }
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(log.rows_written(), 101);
+  EXPECT_EQ(log.rows_synced(), 100);
+  log.close();
+  std::remove(path.c_str());
+}
+
 TEST(NoAllocation, ControllerUpdates) {
   // Given each controller built before the loop
   const GliderModel model(miniglider_params());

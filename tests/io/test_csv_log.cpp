@@ -99,3 +99,82 @@ TEST(CsvLogSize, NoLogPassesTheEstimate) {
   EXPECT_GT(written, 0u);
   EXPECT_LE(static_cast<double>(written), CsvLog::max_bytes(static_cast<double>(rows), columns));
 }
+
+// When the rows of a log reach the file (LogPolicy): a batch log holds its rows in its buffer
+// until it fills, a robot's log writes each row as it is accepted, and a synced log counts the
+// rows that reached storage.
+namespace {
+
+std::vector<std::string> names(std::size_t columns) {
+  std::vector<std::string> header;
+  for (std::size_t c = 0; c < columns; ++c) header.push_back("c" + std::to_string(c));
+  return header;
+}
+
+}  // namespace
+
+TEST(CsvLogPolicy, ABatchLogKeepsItsRowsInItsBufferUntilItFills) {
+  // Given a log with the default policy, when 20 rows are written, then the file holds only its
+  // header: batch runs write in blocks, which is what makes their logs fast.
+  const std::string path = temp_path("batch.csv");
+  CsvLog log(path, names(5));
+  const std::vector<double> row = {0.1, 0.2, 0.3, 0.4, 0.5};
+  for (int i = 0; i < 20; ++i) log.write_row(row.data(), row.size());
+  EXPECT_EQ(std::filesystem::file_size(path), std::string("c0,c1,c2,c3,c4\n").size());
+  EXPECT_EQ(log.rows_written(), 0);
+  EXPECT_EQ(log.rows(), 20);
+  // And close() writes them all
+  log.close();
+  EXPECT_EQ(read_csv(path).rows.size(), 20u);
+}
+
+TEST(CsvLogPolicy, ALogWrittenEveryRowHoldsEachRowOnceItIsAccepted) {
+  // Given a log that writes every row, when rows are written one by one, then after each the
+  // file, read by another reader while the log is open, holds every row so far, whole.
+  const std::string path = temp_path("every_row.csv");
+  CsvLog log(path, names(3), LogPolicy{true, 0});
+  for (int i = 0; i < 30; ++i) {
+    const std::vector<double> row = {0.1 * i, -1.0 / (i + 1), 1e300 * i};
+    log.write_row(row.data(), row.size());
+    const CsvTable t = read_csv(path);
+    ASSERT_EQ(t.rows.size(), static_cast<std::size_t>(i + 1));
+    EXPECT_EQ(t.rows.back(), row);
+    EXPECT_EQ(log.rows_written(), i + 1);
+  }
+  EXPECT_EQ(log.rows_synced(), 0);
+}
+
+TEST(CsvLogPolicy, ASyncedLogSyncsEveryNRowsAndAtTheEnd) {
+  // Given a log synced every 10 rows (buffered in between)
+  const std::string path = temp_path("synced.csv");
+  CsvLog log(path, names(2), LogPolicy{false, 10});
+  const std::vector<double> row = {1.0, 2.0};
+  // When 25 rows are written, then 20 were synced, and the rows up to the last sync are in the file
+  for (int i = 0; i < 25; ++i) log.write_row(row.data(), row.size());
+  EXPECT_EQ(log.rows_synced(), 20);
+  EXPECT_EQ(log.rows_written(), 20);
+  EXPECT_EQ(read_csv(path).rows.size(), 20u);
+  // And sync() and close() sync the rest
+  log.sync();
+  EXPECT_EQ(log.rows_synced(), 25);
+  log.write_row(row.data(), row.size());
+  log.close();
+  EXPECT_EQ(log.rows_synced(), 26);
+  EXPECT_EQ(read_csv(path).rows.size(), 26u);
+}
+
+TEST(CsvLogPolicy, ASyncIntervalOutOfRangeIsRefused) {
+  EXPECT_THROW(CsvLog(temp_path("bad_sync.csv"), names(2), LogPolicy{true, -1}), std::invalid_argument);
+  EXPECT_THROW(CsvLog(temp_path("bad_sync.csv"), names(2), LogPolicy{true, kMaxSyncEvery + 1}), std::invalid_argument);
+}
+
+TEST(CsvLogPolicy, ALogWrittenEveryRowToAFullDeviceFailsAtItsHeader) {
+  // Given /dev/full, which takes no byte, when a log that writes every row opens it, then it
+  // fails at its header, before any run, naming the file and the reason.
+  try {
+    CsvLog log("/dev/full", names(2), LogPolicy{true, 1});
+    ADD_FAILURE() << "no error";
+  } catch (const LogWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full: No space left on device"), std::string::npos) << e.what();
+  }
+}

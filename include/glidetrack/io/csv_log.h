@@ -5,6 +5,10 @@
 // round-trips exactly, so logs are exact and byte-identical run to run. Write errors are
 // never ignored: a failed write (disk full, I/O error, file-size limit) throws
 // LogWriteError, and the file is cut back to its last complete row, so it stays valid.
+// Rows are buffered and written in blocks by default, which batch runs want; a log of a robot
+// asks for every row to be written as it comes (LogPolicy), so that a killed process loses no
+// row, and for the rows to be synced to storage every N rows, which bounds what a power cut
+// loses.
 // The reader reads columns by name and ignores every other column.
 #pragma once
 
@@ -33,6 +37,20 @@ struct LogSet {
   std::size_t columns = 0;
 };
 
+/// When the rows of a CsvLog leave the process and when they reach storage.
+struct LogPolicy {
+  /// true: each row goes to the kernel in one write(2) as write_row() accepts it, so a process
+  /// killed at any instant leaves the file complete up to the last row write_row() returned
+  /// from. false (batch runs): rows wait in a 64 KiB buffer and go out in blocks.
+  bool write_every_row = false;
+  /// fdatasync(2) after every this many rows (0: never): rows synced survive a power cut. The
+  /// rows in between are written first, whatever write_every_row says. In [0, kMaxSyncEvery].
+  long sync_every = 0;
+};
+
+/// Largest LogPolicy::sync_every.
+inline constexpr long kMaxSyncEvery = 1000000;
+
 class CsvLog {
  public:
   /// Longest value as written (e.g. "-2.2250738585072014e-308"), without its separator.
@@ -49,9 +67,10 @@ class CsvLog {
     return rows * static_cast<double>(max_row_bytes(columns));
   }
 
-  /// Opens `path` and writes the header at once. Throws std::runtime_error if it cannot be
-  /// opened, LogWriteError if the header cannot be written.
-  CsvLog(const std::string& path, const std::vector<std::string>& columns);
+  /// Opens `path` and writes the header at once (synced too if policy.sync_every > 0). Throws
+  /// std::runtime_error if it cannot be opened, LogWriteError if the header cannot be written,
+  /// std::invalid_argument if policy.sync_every is out of range.
+  CsvLog(const std::string& path, const std::vector<std::string>& columns, LogPolicy policy = {});
   /// Writes out buffered rows; an error here is not reported (call close() to see it).
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
@@ -62,25 +81,35 @@ class CsvLog {
   long rows() const { return rows_; }
   /// Rows in the file: after a write error, the complete rows that reached it.
   long rows_written() const { return rows_written_; }
+  /// Rows synced to storage by fdatasync (LogPolicy::sync_every, sync()).
+  long rows_synced() const { return rows_synced_; }
+  const LogPolicy& policy() const { return policy_; }
 
-  /// Appends one row of exactly columns() values. Allocates nothing. Rows are buffered and
-  /// written in whole rows; LogWriteError if writing the buffer fails (or failed before).
+  /// Appends one row of exactly columns() values. Allocates nothing. Rows are written in whole
+  /// rows, at once or from the buffer as the policy says, and synced every policy().sync_every
+  /// rows; LogWriteError if a write or a sync fails (or failed before).
   void write_row(const double* values, std::size_t n);
 
   /// Writes buffered rows to the file. LogWriteError on failure.
   void flush();
-  /// flush(), then closes the file. LogWriteError if either fails.
+  /// flush(), then fdatasync(2): every row so far survives a power cut. LogWriteError on failure.
+  void sync();
+  /// flush() (and sync() if policy().sync_every > 0), then closes the file. LogWriteError if
+  /// any of them fails.
   void close();
 
  private:
   void write_buffer();  // writes buffer_[0, used_) and empties it
+  void sync_file();     // fdatasync of what has been written
   [[noreturn]] void fail(int err, std::size_t written);
 
   std::string path_;
   int fd_ = -1;
   std::size_t n_columns_ = 0;
+  LogPolicy policy_;
   long rows_ = 0;
   long rows_written_ = 0;
+  long rows_synced_ = 0;
   long rows_buffered_ = 0;  // complete rows in buffer_ (the header is not one)
   bool failed_ = false;
   std::string error_;
