@@ -6,11 +6,13 @@
 #include "command_registry.h"
 #include "glidetrack/io/input_files.h"
 #include "glidetrack/io/sha256.h"
+#include "glidetrack/util/wall_clock.h"
 
 namespace glidetrack::app {
 
 RunRecord::RunRecord(const std::string& command, const std::string& file, const std::filesystem::path& out)
     : out_(out), start_(std::chrono::steady_clock::now()) {
+  info_.start_unix_s = anchor_wall_clock().unix_s;
   info_.command = command;
   info_.arguments = command_line();
   info_.scenario = file;

@@ -22,6 +22,7 @@ namespace glidetrack::app {
 class RunRecord {
  public:
   /// `file` is the command's main input file; its SHA-256 is recorded. run.json goes to `out`.
+  /// The record's start time (run.json's start_time_utc and start_unix_s) is now.
   RunRecord(const std::string& command, const std::string& file, const std::filesystem::path& out);
   /// The record's fields (integrator, control steps, t_end) and the command's own (extra).
   RunInfo& info() { return info_; }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/io/run_info.h"
 
+#include "glidetrack/util/wall_clock.h"
+
 namespace glidetrack {
 
 const char* to_string(StopReason r) {
@@ -29,6 +31,10 @@ Json run_info_json(const RunInfo& info) {
   j["git_commit"] = build.git_commit;
   j["build_type"] = build.build_type;
   j["compiler"] = build.compiler;
+  if (info.start_unix_s) {
+    j["start_time_utc"] = utc_iso8601(*info.start_unix_s);
+    j["start_unix_s"] = *info.start_unix_s;
+  }
   j["wall_time_s"] = info.wall_time_s;
   if (!info.integrator.empty()) j["integrator"] = info.integrator;
   if (info.control_steps) j["control_steps"] = *info.control_steps;

@@ -3,6 +3,7 @@
 // physics the scenarios are meant to show, and the run record traces the input bytes.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <regex>
 
@@ -14,6 +15,7 @@
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/wall_clock.h"
 
 using namespace glidetrack;
 using namespace glidetrack::testing_cli;
@@ -62,6 +64,31 @@ TEST(CliSimulate, StraightGlideHoldsTheSteadyGlideForTenMinutes) {
   EXPECT_NE(json.find("\"integration_steps\": 60000"), std::string::npos);
   EXPECT_NE(json.find("\"stop_reason\": \"completed\""), std::string::npos);
   EXPECT_NE(json.find("\"wall_time_s\": "), std::string::npos);
+}
+
+TEST(CliSimulate, RunJsonRecordsTheStartTimeAndTheLogDoesNot) {
+  // Given the straight glide simulated twice
+  TempDir dir;
+  const std::string scenario = kSource + "/config/scenarios/straight_glide.yaml";
+  const double before = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  ASSERT_EQ(run_cli({"simulate", scenario, "--out", dir.file("a"), "--quiet"}, dir).exit_code, 0);
+  ASSERT_EQ(run_cli({"simulate", scenario, "--out", dir.file("b"), "--quiet"}, dir).exit_code, 0);
+  const double after = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  // Then each run.json says when its run started, as Unix time and as UTC in ISO 8601, the two
+  // naming one instant, within the two runs (1 s of margin for a step of the system clock)
+  for (const char* out : {"a", "b"}) {
+    const std::string json = read_text(dir.file(std::string(out) + "/run.json"));
+    std::smatch utc, unix_s;
+    ASSERT_TRUE(std::regex_search(json, utc, std::regex(R"re("start_time_utc": "([0-9T:.Z-]+)")re"))) << json;
+    ASSERT_TRUE(std::regex_search(json, unix_s, std::regex(R"re("start_unix_s": ([0-9.e+]+))re"))) << json;
+    const double t = std::stod(unix_s[1].str());
+    EXPECT_GE(t, before - 1.0);
+    EXPECT_LE(t, after + 1.0);
+    EXPECT_EQ(utc[1].str(), utc_iso8601(t));
+    EXPECT_TRUE(std::regex_match(utc[1].str(), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z)")));
+  }
+  // And the logs, which hold no absolute time, are the same bytes
+  EXPECT_EQ(read_text(dir.file("a/log.csv")), read_text(dir.file("b/log.csv")));
 }
 
 TEST(CliSimulate, TailSpiralTurnsIntoADescendingHelix) {

@@ -19,6 +19,10 @@ struct RunInfo {
   std::vector<std::string> arguments;  ///< the full command line, argv[0] first
   std::string scenario;                ///< the main input file as given (scenario, study, run or config file)
   std::string scenario_sha256;         ///< SHA-256 of its bytes (hex)
+  /// When the run started: Unix time [s since 1970-01-01T00:00:00Z, UTC], written as
+  /// start_unix_s and as start_time_utc in ISO 8601 ("2026-12-22T10:15:03.123Z"); not written
+  /// when unset.
+  std::optional<double> start_unix_s;
   double wall_time_s = 0.0;            ///< wall-clock time of the run [s]
   std::string integrator;              ///< "rk4" or "dopri5"; not written when empty
   std::optional<long> control_steps;   ///< logged samples (one per control step); not written when unset
