@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// glidetrack run-robot CONFIG.yaml --out DIR [--host H] [--port N] [--duration S]
+// glidetrack run-robot CONFIG.yaml --out DIR [--host H] [--port N] [--duration S] [--fsync-every N]
 // The 10 Hz control runtime of the robot (docs/robot.md): connects to a robot server over
 // TCP and runs read sensors -> estimate -> control -> command every period, logging every
 // cycle to DIR/log.csv, events to DIR/events.log and a summary with loop timing to
-// DIR/run.json. SIGINT/SIGTERM end the run with the safe state commanded.
+// DIR/run.json. Every row reaches the kernel as its cycle ends; --fsync-every N (or the config's
+// log.fsync_every) syncs the log to storage every N rows. SIGINT/SIGTERM end the run with the
+// safe state commanded.
 // Exit 0: mission complete; 1: failsafe (an implausible clock and a log write error included)
 // or no connection; 2: bad input; 130/143: stopped by SIGINT/SIGTERM (stop_reason interrupted).
 #include <signal.h>
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -22,6 +25,7 @@
 #include "glidetrack/robot/robot_config.h"
 #include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
+#include "glidetrack/util/wall_clock.h"
 
 namespace glidetrack::app {
 
@@ -34,6 +38,7 @@ struct RunRobotOptions {
   std::string host;
   int port = 0;
   double duration = 0.0;
+  long fsync_every = -1;  // -1: the config's log.fsync_every
   bool quiet = false;
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
 };
@@ -51,6 +56,7 @@ int run_robot(const RunRobotOptions& opt) {
   if (!opt.host.empty()) cfg.link.host = opt.host;
   if (opt.port != 0) cfg.link.port = opt.port;
   if (opt.duration > 0.0) cfg.runtime.duration = opt.duration;
+  if (opt.fsync_every >= 0) cfg.runtime.fsync_every = opt.fsync_every;
 
   validate(cfg.runtime);
   // One log row per cycle, at most max_runtime_cycles() of them: refuse before connecting.
@@ -105,6 +111,13 @@ int run_robot(const RunRobotOptions& opt) {
   info.extra["failsafe"] = failsafe_reason_name(r.failsafe);
   info.extra["failsafe_time_s"] = r.failsafe_time;
   info.extra["rate_hz"] = cfg.runtime.rate;
+  // The time base of the log (docs/robot.md, "Time"): t runs on this clock; t_wall counts from
+  // the anchor's monotonic instant, and t_unix is the anchor's Unix time plus t_wall's clock.
+  info.extra["clock"] = cfg.runtime.clock == ClockSource::kLocal ? "local" : r.stepped ? "server, stepped" : "server";
+  info.extra["t_wall_origin_unix_s"] = r.anchor.unix_s;
+  info.extra["mission_start_unix_s"] = std::isfinite(r.t0_unix) ? Json(r.t0_unix) : Json();
+  info.extra["mission_start_utc"] = std::isfinite(r.t0_unix) ? Json(utc_iso8601(r.t0_unix)) : Json();
+  info.extra["fsync_every"] = cfg.runtime.fsync_every;
   add_timing(info, "period_jitter", r.timing.period_error);
   add_timing(info, "start_lateness", r.timing.start_lateness);
   add_timing(info, "cycle_compute", r.timing.compute);
@@ -145,6 +158,11 @@ std::function<int()> setup(CLI::App& app) {
   cmd->add_option("--duration", opt->duration, "mission length [s] (default: the config's loop.duration)")
       ->default_str("")
       ->check(finite_positive());
+  cmd->add_option("--fsync-every", opt->fsync_every,
+                  "sync log.csv and events.log to storage every N rows; 0: never (the rows reach the kernel "
+                  "every cycle either way; default: the config's log.fsync_every, else 0)")
+      ->check(CLI::Range(0L, kMaxSyncEvery))
+      ->default_str("");
   add_max_log_size_option(cmd, opt->max_log_bytes);
   add_quiet_flag(cmd, opt->quiet)->description("no events on stderr and no summary on stdout (why a run failed still on stderr)");
   return [opt] { return run_robot(*opt); };

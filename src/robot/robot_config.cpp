@@ -69,7 +69,7 @@ void require_launch_in_limits(const ConfigNode& node, const InitialCondition& ic
 
 RunRobotConfig read_run_robot_config(const ConfigNode& root) {
   root.allow_keys({"description", "vehicle", "tank", "estimator", "controller", "reference", "actuator_limits", "servo",
-                   "launch", "robot", "loop", "failsafe", "metric_c"});
+                   "launch", "robot", "loop", "log", "failsafe", "metric_c"});
   RunRobotConfig c;
   c.file = root.file();
   root.get_string_or("description", "");
@@ -119,6 +119,13 @@ RunRobotConfig read_run_robot_config(const ConfigNode& root) {
   if (c.link.io_timeout >= 1.0 / c.runtime.rate)
     robot.at("io_timeout").fail("expected a read window shorter than the control period " +
                                 std::to_string(1.0 / c.runtime.rate) + " s");
+  // Optional: the rows reach the kernel every cycle; fsync_every also syncs them to storage.
+  if (root.has("log")) {
+    const ConfigNode log = root.at("log");
+    log.allow_keys({"fsync_every"});
+    c.runtime.fsync_every = log.get_int_or("fsync_every", 0, 0, kMaxSyncEvery);
+    log.finish();
+  }
 
   const ConfigNode fs = root.at("failsafe");
   fs.allow_keys({"sensor_timeout", "tank_margin", "hold"});

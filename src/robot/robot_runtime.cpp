@@ -1,14 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/robot/robot_runtime.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 
 #include "glidetrack/loop/log_layout.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -74,7 +79,7 @@ struct RuntimeLog {
   LogLayout layout;
   BaseColumns base = BaseColumns::add(layout);
   TrackingColumns tracking = TrackingColumns::add(layout);
-  std::size_t t_clock = layout.add("t_clock"), t_wall = layout.add("t_wall");
+  std::size_t t_clock = layout.add("t_clock"), t_wall = layout.add("t_wall"), t_unix = layout.add("t_unix");
   ReplyColumns replies = ReplyColumns::add(layout);
   InputColumns controller = InputColumns::add(layout, "ctrl_", "");
   RobotActuatorColumns actuators = RobotActuatorColumns::add(layout, "");
@@ -94,6 +99,8 @@ void validate(const RuntimeSettings& s) {
   if (s.reconnect_attempts < 0) throw std::invalid_argument("runtime: reconnect attempts must be >= 0");
   if (!(std::isfinite(s.reconnect_interval) && s.reconnect_interval >= 0.0))
     throw std::invalid_argument("runtime: reconnect interval must be >= 0");
+  if (s.fsync_every < 0 || s.fsync_every > kMaxSyncEvery)
+    throw std::invalid_argument("runtime: fsync_every must be in [0, " + std::to_string(kMaxSyncEvery) + "]");
 }
 
 std::vector<std::string> runtime_log_columns() { return RuntimeLog().layout.names(); }
@@ -109,7 +116,9 @@ RobotRuntime::~RobotRuntime() {
 
 void RobotRuntime::open_log(const std::string& path) {
   layout_ = std::make_unique<RuntimeLog>();
-  log_ = std::make_unique<CsvLog>(path, layout_->layout.names());
+  // Each row reaches the kernel as its cycle ends: a killed runtime loses at most the cycle it
+  // was in, and `tail -f` shows the mission as it flies.
+  log_ = std::make_unique<CsvLog>(path, layout_->layout.names(), LogPolicy{true, settings_.fsync_every});
   row_.assign(layout_->layout.size(), 0.0);
 }
 
@@ -117,6 +126,7 @@ void RobotRuntime::open_events(const std::string& path, bool echo) {
   if (!path.empty()) {
     events_ = std::fopen(path.c_str(), "w");
     if (!events_) throw std::runtime_error("cannot open " + path + " for writing");
+    events_path_ = path;
   }
   echo_ = echo;
 }
@@ -124,9 +134,18 @@ void RobotRuntime::open_events(const std::string& path, bool echo) {
 void RobotRuntime::event(double t, const std::string& text) {
   char head[64];
   std::snprintf(head, sizeof(head), "t=%.3f wall=%.3f ", t, monotonic_now() - wall0_);
-  if (events_) {
-    std::fprintf(events_, "%s%s\n", head, text.c_str());
-    std::fflush(events_);
+  if (events_ && !events_failed_) {
+    // Each line goes to the kernel at once (and to storage with fsync_every). A line that cannot
+    // be written ends the run as a log row would (failsafe log_write): nothing would record why.
+    bool ok = std::fprintf(events_, "%s%s\n", head, text.c_str()) >= 0 && std::fflush(events_) == 0;
+    if (ok && settings_.fsync_every > 0) ok = ::fdatasync(::fileno(events_)) == 0 || errno == EINVAL;
+    if (!ok) {
+      events_failed_ = true;
+      if (!log_failed_) {
+        log_failed_ = true;
+        log_error_ = "cannot write " + events_path_ + ": " + std::strerror(errno);
+      }
+    }
   }
   if (echo_) std::cerr << "run-robot: " << head << text << "\n";
 }
@@ -141,8 +160,9 @@ bool RobotRuntime::try_connect(double t, const char* why) {
   return ok;
 }
 
-void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame& f, const RobotCycleResult& r,
-                             bool sent, double late, double compute, bool overrun, long skipped) {
+void RobotRuntime::write_row(double t_mission, double t_clock, double start_wall, const SensorFrame& f,
+                             const RobotCycleResult& r, bool sent, double late, double compute, bool overrun,
+                             long skipped) {
   if (!log_) return;
   const Estimate& est = cycle_.estimate();
   const RuntimeLog& c = *layout_;
@@ -151,6 +171,7 @@ void RobotRuntime::write_row(double t_mission, double t_clock, const SensorFrame
   c.tracking.fill(row, r.reference, r.errors, euler_domain_left(est.x.x[kTheta]));
   row[c.t_clock] = t_clock;
   row[c.t_wall] = monotonic_now() - wall0_;
+  row[c.t_unix] = anchor_.unix_of(start_wall);
   c.replies.fill(row, f);
   c.controller.fill(row, r.controller_ran ? r.controller_output : Input{kNaN, kNaN, kNaN});
   c.actuators.fill(row, r.actuators);
@@ -333,12 +354,17 @@ void RobotRuntime::finish(RuntimeResult& res) {
 RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::atomic<int>& stop) {
   RuntimeResult res;
   const double period = 1.0 / settings_.rate;
-  wall0_ = monotonic_now();
-  attempts_left_ = settings_.reconnect_attempts;
+  anchor_ = anchor_wall_clock();
+  wall0_ = anchor_.monotonic_s;
+  res.anchor = anchor_;
   log_failed_ = false;
+  event(0.0, "run started at " + utc_iso8601(anchor_.unix_s) + " (Unix time " + shortest_decimal(anchor_.unix_s) +
+                 " s at wall=0)");
+  attempts_left_ = settings_.reconnect_attempts;
   stop_ = &stop;
   Clock clock;
   if (!start(res, clock)) return res;
+  res.stepped = clock.stepped;
 
   const double t0 = clock.now();
   DeadlineGrid grid(t0, period);
@@ -396,7 +422,9 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     const long skipped = grid.advance(clock.now());
     const double deadline_wall = clock.stepped ? start_wall : clock.wall_of(deadline);
     timing.record(deadline_wall, start_wall, end_wall, skipped);
-    write_row(t_cycle, t_clock, frame, r, sent, start_wall - deadline_wall, end_wall - start_wall, overrun, skipped);
+    write_row(t_cycle, t_clock, start_wall, frame, r, sent, start_wall - deadline_wall, end_wall - start_wall, overrun,
+              skipped);
+    if (first) res.t0_unix = anchor_.unix_of(start_wall);
     ++res.cycles;
     res.t_end = t_cycle;
     t_prev = t_cycle;

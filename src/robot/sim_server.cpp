@@ -122,7 +122,9 @@ struct SimRobotServer::PlantLog {
 
 void SimRobotServer::open_log(const std::string& path) {
   plant_log_ = std::make_unique<PlantLog>();
-  log_ = std::make_unique<CsvLog>(path, plant_log_->layout.names());
+  // Each row goes to the kernel as it is logged: after a crash of either process the plant
+  // log holds the true state up to its last logged instant, to set against the runtime's log.
+  log_ = std::make_unique<CsvLog>(path, plant_log_->layout.names(), LogPolicy{true, 0});
   log_index_ = 0;
   maybe_log();
 }

@@ -10,7 +10,7 @@ number of any of these runs fails here, naming the files.
 Left out of the comparison: run.json (wall time, paths, the commit), the robot runs' events.log
 (wall times and the port), the figures (drawn by Python; their data are the CSV files beside
 them), and what measures the machine rather than the run: the wall-clock columns of the robot
-runtime's log (t_wall, compute) and of the swarm's convergence.csv (elapsed_s), and the wall time
+runtime's log (t_wall, t_unix, compute) and of the swarm's convergence.csv (elapsed_s), and the wall time
 in the identification report. Every other byte of these runs is a function of the configs alone
 (docs/robot.md, "Shared clock").
 
@@ -37,7 +37,7 @@ SCENARIOS = ["straight_glide", "tail_spiral"]
 STUDIES = ["paper_simulation", "robustness_hydrodynamics", "yaw_gain_sweep", "paper_experiment",
            "experiment_error_budget"]
 FIGURES = {".png", ".pdf", ".svg"}
-WALL_COLUMNS = {"t_wall", "compute", "elapsed_s"}
+WALL_COLUMNS = {"t_wall", "t_unix", "compute", "elapsed_s"}
 WALL_TIME_TEXT = re.compile(rb" Wall time [0-9.]+ s\.")
 
 

@@ -71,3 +71,28 @@ TEST(RobotConfig, BadValuesAreRejectedWithTheirKey) {
     EXPECT_EQ(e.key_path(), "faults[0].kind");
   }
 }
+
+TEST(RobotConfig, TheLogSyncIntervalIsOptionalAndRangeChecked) {
+  // Given a runtime config without a log key, then the log is not synced (its rows still reach
+  // the kernel every cycle); with log.fsync_every it is synced every that many rows.
+  RunOptions ro;
+  const std::string good = run_yaml(ro);
+  EXPECT_EQ(read_run_robot_config(ConfigNode::parse(good, "run.yaml")).runtime.fsync_every, 0);
+  EXPECT_EQ(read_run_robot_config(ConfigNode::parse(good + "log: {fsync_every: 10}\n", "run.yaml")).runtime.fsync_every,
+            10);
+  // And a value out of [0, 10^6], a fraction or an unknown key is an error at its key
+  for (const char* bad : {"log: {fsync_every: -1}\n", "log: {fsync_every: 4294967297}\n", "log: {fsync_every: 2.5}\n"}) {
+    try {
+      read_run_robot_config(ConfigNode::parse(good + bad, "run.yaml"));
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key_path(), "log.fsync_every") << bad;
+    }
+  }
+  try {
+    read_run_robot_config(ConfigNode::parse(good + "log: {fsync: 1}\n", "run.yaml"));
+    ADD_FAILURE() << "unknown key accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "log.fsync");
+  }
+}

@@ -25,10 +25,18 @@
 // max_runtime_cycles() cycles. An implausible clock latches failsafe `clock`; like a stop
 // request it ends the run at once with the safe state commanded. So does a failed log write
 // (failsafe `log_write`).
+//
+// Log (docs/robot.md, "Durable logs"): every cycle's row goes to the kernel in one write(2) as
+// the cycle ends, before the next step or wait, so a killed runtime loses at most the cycle it
+// was in; with fsync_every = N the log is synced to storage every N rows, which bounds what a
+// power cut loses. Event lines are written (and, with fsync_every, synced) as they happen.
+// Absolute time: the runtime anchors its monotonic clock to the system clock as the run starts
+// (util/wall_clock.h); the `t_unix` column is the Unix time of each cycle's start on that anchor.
 #pragma once
 
 #include <atomic>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -36,6 +44,7 @@
 #include "glidetrack/robot/robot_cycle.h"
 #include "glidetrack/loop/loop_timing.h"
 #include "glidetrack/robot/robot_link.h"
+#include "glidetrack/util/wall_clock.h"
 
 namespace glidetrack {
 
@@ -49,6 +58,9 @@ struct RuntimeSettings {
   double reconnect_interval = 0.5; ///< between attempts [s], >= 0
   ChannelMask channels = kAllChannels;  ///< channels read every cycle
   ErrorSettings metric_errors;     ///< errors logged (c = pi/9, as the paper reports them)
+  /// fdatasync the log (and the event file) every this many rows; 0: never. The rows reach the
+  /// kernel every cycle either way. In [0, kMaxSyncEvery] (io/csv_log.h).
+  long fsync_every = 0;
 };
 
 /// Highest control rate [Hz].
@@ -79,6 +91,12 @@ struct RuntimeResult {
   std::string message;             ///< why the run ended early, or empty
   long cycles = 0;
   double t_end = 0.0;              ///< mission time of the last cycle [s]
+  /// The run's anchor of the monotonic clock to the system clock, read as run() starts: the
+  /// origin of the log's t_wall is anchor.monotonic_s, and t_unix = anchor.unix_of(cycle start).
+  WallClockAnchor anchor;
+  bool stepped = false;            ///< the server's clock was stepped: t is simulated time
+  /// Unix time of the first cycle's start, at mission time t = 0 [s]; NaN if no cycle ran.
+  double t0_unix = std::numeric_limits<double>::quiet_NaN();
   TimingSummary timing;
   LinkStats link;
 };
@@ -95,8 +113,11 @@ class RobotRuntime {
   RobotRuntime(RobotLink& link, RobotCycle& cycle, RuntimeSettings settings);
   ~RobotRuntime();
 
+  /// The log: one row per cycle, written to the file as the cycle ends and synced every
+  /// settings.fsync_every rows (LogPolicy, io/csv_log.h).
   void open_log(const std::string& path);
-  /// Event lines (connection, failsafe, end) go to this file, and to stderr if echo.
+  /// Event lines (connection, failsafe, end) go to this file as they happen, and to stderr if
+  /// echo.
   void open_events(const std::string& path, bool echo);
 
   /// Runs the mission from the launch state x0 and actuator positions u0. `stop` is polled
@@ -111,8 +132,8 @@ class RobotRuntime {
   // Connects and, with the server clock, reads it: kRetry if the connection failed or was
   // closed before the reply, kFatal if the server has no usable clock (clock_error_ says why).
   ConnectResult connect_with_clock(double t, const char* why, ServerClock& clock);
-  void write_row(double t_mission, double t_clock, const SensorFrame& frame, const RobotCycleResult& r, bool sent,
-                 double late, double compute, bool overrun, long skipped);
+  void write_row(double t_mission, double t_clock, double start_wall, const SensorFrame& frame,
+                 const RobotCycleResult& r, bool sent, double late, double compute, bool overrun, long skipped);
   struct Clock;
   // Connects (retrying) and sets the clock; false, with res filled in, if the run cannot start.
   bool start(RuntimeResult& res, Clock& clock);
@@ -130,11 +151,14 @@ class RobotRuntime {
   std::unique_ptr<CsvLog> log_;
   std::vector<double> row_;
   std::FILE* events_ = nullptr;
+  std::string events_path_;
+  bool events_failed_ = false;  // a line of the event file could not be written
   bool echo_ = false;
   double wall0_ = 0.0;
+  WallClockAnchor anchor_;  // of wall0_
   int attempts_left_ = 0;
   double last_attempt_ = -1e300;
-  bool log_failed_ = false;  // a write to the log failed: the run ends with failsafe log_write
+  bool log_failed_ = false;  // a write to the log or the event file failed: failsafe log_write
   std::string log_error_;
   std::string clock_error_;
   const std::atomic<int>* stop_ = nullptr;

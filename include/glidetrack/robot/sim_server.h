@@ -96,7 +96,8 @@ class SimRobotServer {
 
   int port() const { return listener_.port(); }
 
-  /// Writes the plant log (base log columns and the server's own) to path.
+  /// Writes the plant log (base log columns and the server's own) to path, each row to the
+  /// file as it is logged (LogPolicy::write_every_row).
   void open_log(const std::string& path);
   /// Event lines ("t=... fault dropout for 1 s") go to this file and to stderr if `echo`.
   void open_events(const std::string& path, bool echo);
