@@ -16,9 +16,13 @@ PATH is a log or a directory a command wrote; what it holds decides the figure:
     log.csv in it                                of every law (plot_mission.py)
   a tracking log (a study run's log.csv,         errors, path and inputs of that run
     a run-robot directory or its log.csv)
+  a run-robot directory or log with the          the above, and the estimate against the
+    simulated robot's plant.csv (beside the log,   true state (plot_robot.py): truth.png
+    or --truth PATH)
   an experiment trial log (trial_<k>/log.csv)    the same, and the velocity observer
   an open-loop log (a simulate directory or      states and inputs (plot_simulate.py)
-    its log.csv, sim-robot's plant.csv)
+    its log.csv), sim-robot's plant.csv          (the true state, in closed loop with the
+                                                 runtime that commanded it)
 
 Angles are in degrees, r_p1 in mm and m0 in g (cm and kg for a vehicle whose actuators reach
 10 cm and 100 g, as the run's run.json records them); inputs are drawn commanded (dashed)
@@ -36,6 +40,7 @@ after the runs of the README:
     glidetrack plot out/identify --out out/figures
     glidetrack plot out/bench_test --format pdf                 # a tracking benchmark
     glidetrack plot out/seawing_square                          # a mission, every law
+    glidetrack plot out/robot --truth out/sim                   # a robot run against sim-robot's truth
 
 Exit status: 0 figures written; 1 a log cannot be read or lacks columns; 2 bad input (no
 such path, nothing to plot, an unknown trajectory or trial).
@@ -145,9 +150,26 @@ def _run_name(log_path):
     return "run", os.path.basename(log_path)
 
 
+def truth_log(args, target):
+    """sim-robot's plant.csv to set a robot run's log against: --truth (the file, or a directory
+    holding it), else plant.csv beside the log; None if there is none."""
+    if args.truth:
+        path = os.path.join(args.truth, "plant.csv") if os.path.isdir(args.truth) else args.truth
+        if not os.path.isfile(path):
+            raise BadInput("--truth %s: no such file (expected sim-robot's plant.csv, or a directory holding it)"
+                           % args.truth)
+        return path
+    beside = os.path.join(os.path.dirname(os.path.abspath(target)), "plant.csv")
+    return beside if os.path.isfile(beside) else None
+
+
 def plot_path(args):
     kind, target = classify(args.path)
     fmt = args.format
+    robot_run = kind == "tracking" and _run_json(os.path.dirname(os.path.abspath(target))).get("command") == "run-robot"
+    if args.truth and not robot_run:
+        raise BadInput("--truth: %s is not a run-robot log; only a robot run is set against sim-robot's plant.csv"
+                       % args.path)
     if kind == "mission":
         import plot_mission
         if os.path.isdir(target):
@@ -191,12 +213,26 @@ def plot_path(args):
     if kind == "open_loop":
         import plot_simulate
         info = _run_json(os.path.dirname(os.path.abspath(target)))
-        title = "%s: %s" % (info.get("command", "open loop"), os.path.basename(info.get("scenario", target)))
+        if info.get("command"):
+            title = "%s: %s" % (info["command"], os.path.basename(info.get("scenario", target)))
+        elif os.path.basename(target) == "plant.csv":
+            # sim-robot writes no run.json: its plant log is the robot's true state, flown in
+            # closed loop by whatever runtime commanded it.
+            title = "sim-robot: the simulated robot's true state (closed loop, commanded by its client)"
+        else:
+            title = "open loop: %s" % os.path.basename(target)
         print(plot_simulate.plot_simulate(target, out, title=title, show_limits=args.show_limits))
         return 0
     import plot_study
     ctrl, title = _run_name(target)
     print(plot_study.plot_trajectory({ctrl: target}, out, title=title, show_limits=args.show_limits))
+    plant = truth_log(args, target) if robot_run else None
+    if plant is not None:
+        import plot_robot
+        try:
+            print(plot_robot.plot_robot(target, plant, os.path.join(out_dir, "truth." + fmt)))
+        except plot_robot.MismatchError as e:
+            raise BadInput("%s against %s: %s" % (target, plant, e))
     if kind == "trial":
         import plot_experiment
         from plot_common import read_log
@@ -219,6 +255,8 @@ def main(argv=None):
     parser.add_argument("--trial", type=int, default=0, help="experiment studies: the trial drawn (default: 0)")
     parser.add_argument("--show-limits", action="store_true",
                         help="draw the actuator ranges the run's run.json records on the inputs")
+    parser.add_argument("--truth", help="robot runs: sim-robot's plant.csv (or its directory) to draw the estimate "
+                                        "against (default: a plant.csv beside the log)")
     args = parser.parse_args(argv)
     try:
         return plot_path(args)

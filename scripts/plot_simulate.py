@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Figure of an open-loop run: `glidetrack simulate` (DIR/log.csv) or the plant of
-`glidetrack sim-robot` (DIR/plant.csv), any log with the base columns
+"""Figure of a run's state and inputs: an open-loop run of `glidetrack simulate` (DIR/log.csv)
+or the true state of `glidetrack sim-robot`'s plant (DIR/plant.csv, in closed loop with the
+runtime that commanded it), any log with the base columns
 
     t, x, y, z, phi, theta, psi, v1, v2, v3, w1, w2, w3, m0, rp1, [delta | gamma,] m0_cmd, rp1_cmd, ...
 

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // glidetrack plot DIR_OR_LOG [--format png|pdf|svg] [--out DIR] [--trajectories A,B]
-//                            [--controllers A,B|all] [--trial K] [--show-limits] [--quiet]
+//                            [--controllers A,B|all] [--trial K] [--show-limits] [--truth PLANT] [--quiet]
 // Draws whatever a command logged (scripts/plot.py decides from the files): a study, an
 // experiment study, an identify run, a tracking benchmark, one tracking or trial log, or an
-// open-loop log (simulate, sim-robot). Exit codes: 0 figures written; 1 a log cannot be read or plotting
+// open-loop log (simulate, sim-robot's plant), a robot run (with sim-robot's plant.csv: the
+// estimate against the truth). Exit codes: 0 figures written; 1 a log cannot be read or plotting
 // failed; 2 bad input (no such path, nothing to plot, unknown trajectory or trial).
 #include <iostream>
 
@@ -22,6 +23,7 @@ struct PlotOptions {
   std::string trajectories;
   std::string controllers;
   int trial = 0;
+  std::string truth;
   bool show_limits = false;
   bool quiet = false;
 };
@@ -35,6 +37,7 @@ constexpr const char* kExamples = R"(Examples, after the README's runs:
   glidetrack plot out/seawing_spiral --show-limits            # Seawing, with its actuator ranges
   glidetrack plot out/identify --out out/figures
   glidetrack plot out/bench_test --format pdf                 # a tracking benchmark
+  glidetrack plot out/robot --truth out/sim                   # a robot run against sim-robot's truth
 Figures go next to what they plot (or into --out); each file written is printed.)";
 
 int run_plot(const PlotOptions& opt) {
@@ -46,6 +49,7 @@ int run_plot(const PlotOptions& opt) {
   if (!opt.trajectories.empty()) args.insert(args.end(), {"--trajectories", opt.trajectories});
   if (!opt.controllers.empty()) args.insert(args.end(), {"--controllers", opt.controllers});
   if (opt.show_limits) args.emplace_back("--show-limits");
+  if (!opt.truth.empty()) args.insert(args.end(), {"--truth", opt.truth});
   const int status = run_python_script("plot.py", args, opt.quiet);
   if (status == 0) return kExitOk;
   return status == kExitBadInput ? kExitBadInput : kExitFailure;
@@ -63,6 +67,9 @@ std::function<int()> setup(CLI::App& app) {
                   "simulation studies: controllers to overlay, or 'all' (default: proposed,baseline,pid)");
   cmd->add_option("--trial", opt->trial, "experiment studies: the trial drawn")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--show-limits", opt->show_limits, "draw the actuator ranges the run.json records on the inputs");
+  cmd->add_option("--truth", opt->truth,
+                  "robot runs: sim-robot's plant.csv (or its directory) to draw the estimate against, as truth.png "
+                  "(default: a plant.csv beside the log)");
   add_quiet_flag(cmd, opt->quiet)->description("do not list the figures written (errors still on stderr)");
   cmd->footer(kExamples);
   return [opt] { return run_plot(*opt); };

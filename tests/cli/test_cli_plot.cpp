@@ -6,6 +6,7 @@
 // here, on short runs of the README's commands, and writes real figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -25,7 +26,8 @@ std::string with_paths(std::string text) {
 }
 
 // The runs the examples refer to (out/paper_simulation, out/paper_experiment,
-// out/straight_glide, out/seawing_spiral, out/identify, out/seawing_square), made once, short, in one directory
+// out/straight_glide, out/seawing_spiral, out/identify, out/seawing_square, and the robot run
+// out/robot against the simulated robot out/sim), made once, short, in one directory
 // with scripts/ linked to the sources so that `scripts/plot_study.py ...` examples run as written.
 class PlotFixture : public ::testing::Test {
  protected:
@@ -61,6 +63,15 @@ class PlotFixture : public ::testing::Test {
       const CliResult r = run_cli_env("", args, *dir_);
       ASSERT_EQ(r.exit_code, 0) << args[0] << ": " << r.err;
     }
+    // A robot run as docs/robot.md flies it (20 s of it): sim-robot on a stepped clock into
+    // out/sim, run-robot into out/robot. The wait for the port is bounded (30 s).
+    const std::string gt = shell_quote(GLIDETRACK_CLI);
+    const CliResult robot = run_line(
+        "{ " + gt + " sim-robot sim_tank --port 0 --port-file sim.port --out out/sim --quiet --lifetime 300 & }; " +
+        "sim=$!; n=0; while [ ! -s sim.port ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; " + gt +
+        " run-robot run_eq21 --port \"$(cat sim.port)\" --duration 20 --out out/robot --quiet; rc=$?; "
+        "kill $sim; wait $sim; exit $rc");
+    ASSERT_EQ(robot.exit_code, 0) << "robot run: " << robot.err;
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -145,6 +156,8 @@ TEST_F(PlotFixture, EveryKindOfOutputIsPlotted) {
       {"out/paper_simulation/linear/pid/log.csv", {"out/paper_simulation/linear/pid/log.png"}},
       {"out/paper_experiment/eq22/baseline/trial_1/log.csv",
        {"out/paper_experiment/eq22/baseline/trial_1/log.png", "out/paper_experiment/eq22/baseline/trial_1/log_velocity.png"}},
+      {"out/robot", {"out/robot/log.png"}},  // the estimate only: no plant.csv beside it
+      {"out/sim", {"out/sim/plant.png"}},    // the simulated robot's true state
   };
   for (const Case& c : cases) {
     const CliResult r = run_line(runnable("glidetrack plot " + c.path));
@@ -210,7 +223,7 @@ TEST_F(PlotFixture, EveryExampleOfTheDocsAndTheHelpRuns) {
     add(read_text(entry.path().string()), "docs/" + entry.path().filename().string());
   add(run_line(runnable("glidetrack plot --help")).out, "glidetrack plot --help");
   for (const char* script : {"plot.py", "plot_study.py", "plot_experiment.py", "plot_identification.py", "plot_simulate.py",
-                             "plot_benchmark.py", "plot_mission.py"})
+                             "plot_benchmark.py", "plot_mission.py", "plot_robot.py"})
     add(run_line(std::string("/usr/bin/python3 scripts/") + script + " --help").out, std::string(script) + " --help");
   // Then there are examples for each kind, and each one runs and writes its figures
   ASSERT_GE(examples.size(), 12u);
@@ -222,4 +235,90 @@ TEST_F(PlotFixture, EveryExampleOfTheDocsAndTheHelpRuns) {
     EXPECT_FALSE(figures.empty()) << where << ": " << line << " printed no figure\n" << r.out;
     for (const std::string& f : figures) expect_figure(f);
   }
+}
+
+TEST_F(PlotFixture, ARobotRunIsDrawnAgainstTheTruthOfTheSimulatedRobot) {
+  // Given the robot run and the simulated robot's plant log, with text kept as text in SVG
+  // (matplotlibrc svg.fonttype: none) so that the figures can be read
+  write_text(dir_->file("mplrc"), "svg.fonttype: none\n");
+  // When the run is plotted with --truth
+  const CliResult r = run_line("MATPLOTLIBRC=mplrc " + runnable("glidetrack plot out/robot --truth out/sim --format svg "
+                                                                 "--out figures_robot"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Then it draws the estimate's figure and truth.svg
+  expect_figure("figures_robot/log.svg");
+  expect_figure("figures_robot/truth.svg");
+  const std::vector<std::string> printed = figures_printed(r);
+  EXPECT_EQ(printed.size(), 2u) << r.out;
+  // And truth.svg says what it draws: the estimate against the true state, by panel
+  const std::string svg = read_text(dir_->file("figures_robot/truth.svg"));
+  for (const char* text : {"run-robot: proposed backstepping, reference Eq. (21): estimate against the simulated robot",
+                           "(a) path, plan view", "(b) depth", "(c) pitch", "(d) heading", "(e) error of the estimate",
+                           "estimate (log.csv)", "truth (plant.csv)", "AprilTag fixes", "reference"})
+    EXPECT_NE(svg.find(text), std::string::npos) << text;
+  EXPECT_EQ(svg.find("open loop"), std::string::npos);
+  // And the truth drawn is the plant's, at the run's cycles: the figure's truth curves hold
+  // sim-robot's x, y, z, theta and psi at every row's server time, and differ from the estimate
+  const CliResult check = run_line(
+      "/usr/bin/python3 -c \"import sys; sys.path.insert(0, 'scripts'); import numpy as np, plot_robot, plot_common; "
+      "log = plot_common.read_log('out/robot/log.csv', plot_robot.ROBOT_COLUMNS); "
+      "plant = plot_common.read_log('out/sim/plant.csv', plot_robot.PLANT_COLUMNS); "
+      "true = plot_robot.truth_at(log, plant); "
+      "fig = plot_robot.figure_robot('out/robot/log.csv', 'out/sim/plant.csv'); "
+      "lines = [l for ax in fig.axes for l in ax.get_lines() if l.get_color() == 'black' and l.get_linewidth() == 1.0]; "
+      "want = [true['y'], true['z'], true['theta'] * 180 / np.pi, np.unwrap(true['psi']) * 180 / np.pi]; "
+      "drawn = [np.asarray(l.get_ydata(), float) for l in lines[:4]]; "
+      "k = np.searchsorted(plant['t'], log['t_clock'] - 1e-9); "
+      "at = np.abs(plant['t'][k] - log['t_clock']) < 1e-9; "
+      "print('every row on a plant row', bool(at.all()), log['t'].size); "
+      "print('x matches', bool(np.allclose(true['x'][at], plant['x'][k[at]], atol=1e-12))); "
+      "print('drawn', all(d.size == w.size and np.allclose(d, w, atol=1e-9) for d, w in zip(drawn, want))); "
+      "print('estimate differs', bool(np.max(np.abs(log['x'] - true['x'])) > 1e-4))\"");
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("every row on a plant row True 201"), std::string::npos) << check.out;  // t = 0..20 s
+  EXPECT_NE(check.out.find("x matches True"), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("drawn True"), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("estimate differs True"), std::string::npos) << check.out;
+}
+
+TEST_F(PlotFixture, ThePlantOfTheSimulatedRobotIsTitledAsItsTrueStateInClosedLoop) {
+  write_text(dir_->file("mplrc"), "svg.fonttype: none\n");
+  const CliResult r =
+      run_line("MATPLOTLIBRC=mplrc " + runnable("glidetrack plot out/sim --format svg --out figures_sim"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string svg = read_text(dir_->file("figures_sim/plant.svg"));
+  EXPECT_NE(svg.find("true state (closed loop, commanded by its client)"), std::string::npos);
+  EXPECT_EQ(svg.find("open loop"), std::string::npos);
+}
+
+TEST_F(PlotFixture, ATruthOfAnotherRunOrOfNoRobotRunIsABadInput) {
+  // Given a plant log whose commands are not the run's (another run's), then plot refuses it
+  const std::string plant = read_text(dir_->file("out/sim/plant.csv"));
+  std::istringstream lines(plant);
+  std::string header, line, other;
+  std::getline(lines, header);
+  other = header + "\n";
+  std::vector<std::string> names;
+  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  const std::size_t pump = static_cast<std::size_t>(std::find(names.begin(), names.end(), "pump_pct_cmd") - names.begin());
+  ASSERT_LT(pump, names.size());
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream c(line); std::getline(c, header, ',');) cells.push_back(header);
+    cells[pump] = std::to_string(std::stod(cells[pump]) + 3.0);
+    for (std::size_t i = 0; i < cells.size(); ++i) other += (i ? "," : "") + cells[i];
+    other += "\n";
+  }
+  fs::create_directories(dir_->file("other_sim"));
+  write_text(dir_->file("other_sim/plant.csv"), other);
+  const CliResult wrong = run_line(runnable("glidetrack plot out/robot --truth other_sim --out figures_other"));
+  EXPECT_EQ(wrong.exit_code, 2) << wrong.err;
+  EXPECT_NE(wrong.err.find("the plant log of another run"), std::string::npos) << wrong.err;
+  // And --truth of a log that is not a robot run, or of no file, is a bad input
+  const CliResult not_robot = run_line(runnable("glidetrack plot out/straight_glide --truth out/sim"));
+  EXPECT_EQ(not_robot.exit_code, 2);
+  EXPECT_NE(not_robot.err.find("not a run-robot log"), std::string::npos) << not_robot.err;
+  const CliResult missing = run_line(runnable("glidetrack plot out/robot --truth no_such_sim"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--truth no_such_sim: no such file"), std::string::npos) << missing.err;
 }
