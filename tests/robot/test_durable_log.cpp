@@ -49,8 +49,9 @@ double unix_now() {
 }
 
 // Flies a long mission on a stepped clock and kills the runtime with SIGKILL once its log holds
-// `rows` rows; then stops the server and reads its count of steps.
-KilledRun kill_after(const std::string& name, long rows) {
+// `rows` rows; then stops the server and reads its count of steps. fsync_every: the runtime's
+// --fsync-every.
+KilledRun kill_after(const std::string& name, long rows, long fsync_every) {
   KilledRun k;
   k.dir = fresh_dir(name);
   SimOptions so;
@@ -66,7 +67,8 @@ KilledRun kill_after(const std::string& name, long rows) {
   EXPECT_GT(port, 0) << read_text(k.dir + "/sim.out");
   if (port == 0) return k;
   k.unix_before = unix_now();
-  Child run({"run-robot", k.dir + "/run.yaml", "--port", std::to_string(port), "--out", k.dir + "/run", "--quiet"},
+  Child run({"run-robot", k.dir + "/run.yaml", "--port", std::to_string(port), "--out", k.dir + "/run", "--quiet",
+             "--fsync-every", std::to_string(fsync_every)},
             k.dir + "/run.out");
   // Rows show in the file while the mission flies (header + rows lines); a hang guard only.
   const auto guard = std::chrono::steady_clock::now() + std::chrono::duration<double>(120.0 * time_scale());
@@ -142,7 +144,9 @@ void expect_complete_to_the_kill(const KilledRun& k, long rows_waited) {
     const double u = log.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(c_unix)];
     EXPECT_GE(u, k.unix_before - 1.0) << "row " << i;
     EXPECT_LE(u, k.unix_after + 1.0) << "row " << i;
-    if (i > 0) EXPECT_GT(u, log.rows[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(c_unix)]) << "row " << i;
+    if (i > 0) {
+      EXPECT_GT(u, log.rows[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(c_unix)]) << "row " << i;
+    }
   }
   // And the event file, written line by line, says when the run started
   const std::string events = read_text(k.dir + "/run/events.log");
@@ -158,10 +162,11 @@ void expect_complete_to_the_kill(const KilledRun& k, long rows_waited) {
 
 TEST(DurableLog, AKilledRuntimeKeepsARowForEveryPeriodTheServerSawEnd) {
   // Given run-robot flying against sim-robot on a stepped clock, when it is killed (SIGKILL) at
-  // three points of a mission (the instant in its cycle is whatever the scheduler makes it)
-  for (const long rows : {3L, 57L, 230L}) {
-    SCOPED_TRACE("killed after " + std::to_string(rows) + " rows");
-    const KilledRun k = kill_after("kill9_" + std::to_string(rows), rows);
+  // three points of a mission (the instant in its cycle is whatever the scheduler makes it),
+  // its log not synced, synced every 10 rows and synced every row
+  for (const auto& [rows, fsync_every] : {std::pair<long, long>{3, 0}, {57, 10}, {230, 1}}) {
+    SCOPED_TRACE("killed after " + std::to_string(rows) + " rows, --fsync-every " + std::to_string(fsync_every));
+    const KilledRun k = kill_after("kill9_" + std::to_string(rows), rows, fsync_every);
     expect_complete_to_the_kill(k, rows);
   }
 }
