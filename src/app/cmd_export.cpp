@@ -10,8 +10,8 @@
 //     log.csv below it in one file, each under the topic prefix of its folder
 //     ("/linear/proposed/state"), so that Foxglove's plots lay the runs over one time axis.
 // --plant adds a sim-robot plant.csv kept elsewhere under "/plant" (the truth beside a robot
-// run's estimate). Log time is the start recorded in RUN's run.json (start_time_unix, else
-// start_time_utc) plus the log's t; without either, t since the start. Messages are written in
+// run's estimate). Log time is the start recorded in RUN's run.json (mission_start_unix_s of a
+// robot run, else start_unix_s, else start_time_utc) plus the log's t; without either, t since the start. Messages are written in
 // log-time order across the logs.
 // Exit codes: 0 written; 1 the file could not be written; 2 bad input (no such run, a log or
 // events file that cannot be read, a run.json whose start time is not one); 130/143 SIGINT or
@@ -71,7 +71,7 @@ struct Source {
   std::string events_name;  // the process that wrote the events
 };
 
-// The run's start as Unix time [ns], from run.json's start_time_unix [s] or start_time_utc
+// The run's start as Unix time [ns], from run.json's mission_start_unix_s or start_unix_s [s], or start_time_utc
 // (ISO 8601, UTC); 0 (time since the start) without either. `base` says which.
 std::uint64_t start_time_ns(const std::string& run_json, std::string& base) {
   base = "time since the start of the run (no start time in run.json)";
@@ -88,13 +88,14 @@ std::uint64_t start_time_ns(const std::string& run_json, std::string& base) {
     throw ConfigError(run_json, 0, "", std::string("expected the JSON of a run.json, got text that is not JSON (") + e.what() + ")");
   }
   if (!doc.is_object()) throw ConfigError(run_json, 0, "", "expected a JSON object, got " + doc.dump());
-  if (doc.contains("start_time_unix")) {
-    const Json& v = doc["start_time_unix"];
+  // A robot run's t counts from its mission start; any other run's from the command's start.
+  for (const char* key : {"mission_start_unix_s", "start_unix_s"}) {
+    if (!doc.contains(key) || doc[key].is_null()) continue;
+    const Json& v = doc[key];
     const double s = v.is_number() ? v.get<double>() : -1.0;
     if (!(s >= 0.0 && s <= kMaxStartTime))
-      throw ConfigError(run_json, 0, "start_time_unix",
-                        "expected seconds since 1970-01-01T00:00:00Z, a number in [0, 1e10], got " + v.dump());
-    base = "Unix time (run.json start_time_unix plus t)";
+      throw ConfigError(run_json, 0, key, "expected seconds since 1970-01-01T00:00:00Z, a number in [0, 1e10], got " + v.dump());
+    base = std::string("Unix time (run.json ") + key + " plus t)";
     // Whole seconds and the fraction apart: s * 1e9 would round to 256 ns near 2^60.
     const double whole = std::floor(s);
     return static_cast<std::uint64_t>(whole) * 1000000000u + static_cast<std::uint64_t>(std::llround((s - whole) * 1e9));

@@ -33,7 +33,7 @@ TEST(CliExport, ASimulateRunBecomesOneFileBesideItsLog) {
   // command and the actuators, one message per row each, and the frame
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("24005 messages on 5 channels from 1 log"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("time since the start of the run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("log time is Unix time (run.json start_unix_s plus t)"), std::string::npos) << r.out;
   const std::string bytes = read_text(dir.file("sim/sim.mcap"));
   ASSERT_GT(bytes.size(), 100000u);
   EXPECT_EQ(bytes.substr(0, 8), kMagic);
@@ -64,9 +64,9 @@ TEST(CliExport, BadInputExits2NamingTheFileTheLineAndWhatWasExpected) {
   expect_bad_input(run_cli({"export", dir.file("back")}, dir),
                    {"back/events.log:2: expected an event line 't=<seconds> wall=<seconds> <text>', got 'connected at last'"});
   std::filesystem::remove(dir.file("back/events.log"));
-  write_text(dir.file("back/run.json"), R"({"command": "simulate", "start_time_unix": "yesterday"})");
+  write_text(dir.file("back/run.json"), R"({"command": "simulate", "start_unix_s": "yesterday"})");
   expect_bad_input(run_cli({"export", dir.file("back")}, dir),
-                   {"back/run.json: start_time_unix: expected seconds since 1970-01-01T00:00:00Z", "got \"yesterday\""});
+                   {"back/run.json: start_unix_s: expected seconds since 1970-01-01T00:00:00Z", "got \"yesterday\""});
   write_text(dir.file("back/run.json"), R"({"command": "simulate", "start_time_utc": "22 Dec 2026"})");
   expect_bad_input(run_cli({"export", dir.file("back")}, dir), {"back/run.json: start_time_utc: expected an ISO 8601 UTC time"});
   write_text(dir.file("back/run.json"), "{\"command\": ");

@@ -71,9 +71,12 @@ function readEvents(file) {
 function startNs(runJson) {
   if (!runJson || !fs.existsSync(runJson)) return 0n;
   const info = JSON.parse(fs.readFileSync(runJson, "utf8"));
-  if (typeof info.start_time_unix === "number") {
-    const whole = Math.floor(info.start_time_unix);
-    return BigInt(whole) * 1000000000n + BigInt(Math.round((info.start_time_unix - whole) * 1e9));
+  // A robot run's t counts from its mission start; any other run's from the command's start.
+  for (const key of ["mission_start_unix_s", "start_unix_s"]) {
+    const s = info[key];
+    if (typeof s !== "number") continue;
+    const whole = Math.floor(s);
+    return BigInt(whole) * 1000000000n + BigInt(Math.round((s - whole) * 1e9));
   }
   if (typeof info.start_time_utc === "string") {
     const m = /^(.*?)(\.(\d+))?(Z|\+00:00)$/.exec(info.start_time_utc);
@@ -330,12 +333,14 @@ async function main() {
   // The same run with its start recorded in run.json, as Unix time and as UTC: log time is
   // the start plus t, 2026-12-22T10:00:00.25Z for the first row both ways.
   const info = JSON.parse(fs.readFileSync(path.join(work, "straight_glide", "run.json"), "utf8"));
-  const starts = { unix: { start_time_unix: 1797933600.25 }, utc: { start_time_utc: "2026-12-22T10:00:00.25Z" } };
+  const starts = { unix: { start_unix_s: 1797933600.25 }, utc: { start_time_utc: "2026-12-22T10:00:00.25Z" } };
   for (const [kind, start] of Object.entries(starts)) {
     const dir = path.join(work, "start_" + kind);
     fs.mkdirSync(dir);
     fs.copyFileSync(path.join(work, "straight_glide", "log.csv"), path.join(dir, "log.csv"));
-    fs.writeFileSync(path.join(dir, "run.json"), JSON.stringify({ ...info, ...start }));
+    // Only the one start: the run's own start_unix_s and start_time_utc left out.
+    const { start_unix_s: _u, start_time_utc: _c, ...rest } = info;
+    fs.writeFileSync(path.join(dir, "run.json"), JSON.stringify({ ...rest, ...start }));
     run(["export", dir, "--quiet"]);
     await checkFile(path.join(dir, "start_" + kind + ".mcap"), [{ csv: sim, prefix: "" }], [], path.join(dir, "run.json"));
     const reader = await McapIndexedReader.Initialize({
