@@ -23,6 +23,7 @@
 #include "telemetry_options.h"
 #include "glidetrack/io/run_info.h"
 #include "glidetrack/io/sha256.h"
+#include "glidetrack/robot/mcap_recorder.h"
 #include "glidetrack/robot/robot_config.h"
 #include "glidetrack/util/format.h"
 #include "glidetrack/util/interrupt.h"
@@ -43,6 +44,7 @@ struct RunRobotOptions {
   bool quiet = false;
   std::uint64_t max_log_bytes = kDefaultMaxLogBytes;
   double pace = 0.0;
+  bool mcap = false;
   TelemetryOptions telemetry;
 };
 
@@ -92,6 +94,13 @@ int run_robot(const RunRobotOptions& opt) {
   RunRecord record("run-robot", config_file, out);
   runtime.open_log((out / "log.csv").string());
   runtime.open_events((out / "events.log").string(), !opt.quiet);
+  // The run recorded live as MCAP (docs/robot.md): its open chunk reaches the file every second.
+  std::unique_ptr<McapRecorder> mcap;
+  if (opt.mcap) {
+    mcap = std::make_unique<McapRecorder>((out / "log.mcap").string(),
+                                          std::max(1L, std::lround(cfg.runtime.rate)));
+    runtime.add_observer(*mcap);
+  }
 
   State x0;
   x0.x = cfg.launch.x;
@@ -135,6 +144,10 @@ int run_robot(const RunRobotOptions& opt) {
   info.extra["late_replies_dropped"] = r.link.late_dropped;
   info.extra["commands_sent"] = r.link.commands_sent;
   info.extra["reconnects"] = r.link.connects > 0 ? r.link.connects - 1 : 0;
+  if (mcap) {
+    info.extra["mcap"] = mcap->path();
+    info.extra["mcap_messages"] = mcap->messages();
+  }
   if (telemetry) {
     telemetry->stop();  // sends what is queued, at most a second
     info.extra["telemetry_port"] = telemetry->port();
@@ -178,6 +191,9 @@ std::function<int()> setup(CLI::App& app) {
                   "stepped run live (default: as fast as both sides compute)")
       ->check(finite_positive())
       ->default_str("");
+  cmd->add_flag("--mcap", opt->mcap,
+                "also record the run live as MCAP, DIR/log.mcap: the channels of glidetrack export, for Foxglove and "
+                "PlotJuggler");
   add_telemetry_options(cmd, opt->telemetry);
   cmd->add_option("--fsync-every", opt->fsync_every,
                   "sync log.csv and events.log to storage every N rows; 0: never (the rows reach the kernel "

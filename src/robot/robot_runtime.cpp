@@ -148,7 +148,14 @@ void RobotRuntime::event(double t, const std::string& text) {
     }
   }
   if (echo_) std::cerr << "run-robot: " << head << text << "\n";
-  for (RowObserver* o : observers_) o->event(t, text);
+  for (RowObserver* o : observers_) {
+    try {
+      o->event(t, text);
+    } catch (const std::exception& e) {
+      if (!log_failed_) log_error_ = e.what();
+      log_failed_ = true;
+    }
+  }
 }
 
 bool RobotRuntime::try_connect(double t, const char* why) {
@@ -186,7 +193,15 @@ void RobotRuntime::write_row(double t_mission, double t_clock, double start_wall
   row[c.compute] = compute;
   row[c.overrun] = overrun ? 1.0 : 0.0;
   row[c.skipped] = static_cast<double>(skipped);
-  for (RowObserver* o : observers_) o->row(row, row_.size());
+  for (RowObserver* o : observers_) {
+    try {
+      o->row(row, row_.size());
+    } catch (const std::exception& e) {
+      // A recording observer that cannot write ends the run as a failed log write does.
+      if (!log_failed_) log_error_ = e.what();
+      log_failed_ = true;
+    }
+  }
   if (!log_ || log_failed_) return;
   try {
     log_->write_row(row, row_.size());
@@ -360,20 +375,17 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
   wall0_ = anchor_.monotonic_s;
   res.anchor = anchor_;
   log_failed_ = false;
+  const std::vector<std::string> columns = layout_->layout.names();
+  for (RowObserver* o : observers_) o->begin(columns);
   event(0.0, "run started at " + utc_iso8601(anchor_.unix_s) + " (Unix time " + shortest_decimal(anchor_.unix_s) +
                  " s at wall=0)");
   attempts_left_ = settings_.reconnect_attempts;
   stop_ = &stop;
   Clock clock;
-  const std::vector<std::string> columns = layout_->layout.names();
-  for (RowObserver* o : observers_) o->begin(columns);
-  struct EndObservers {
-    const std::vector<RowObserver*>& observers;
-    ~EndObservers() {
-      for (RowObserver* o : observers) o->end();
-    }
-  } end_observers{observers_};
-  if (!start(res, clock)) return res;
+  if (!start(res, clock)) {
+    end_observers(res);
+    return res;
+  }
   res.stepped = clock.stepped;
 
   const double t0 = clock.now();
@@ -460,8 +472,22 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     }
   }
   finish(res);
+  end_observers(res);
   res.timing = timing.summary();
   return res;
+}
+
+void RobotRuntime::end_observers(RuntimeResult& res) {
+  for (RowObserver* o : observers_) {
+    try {
+      o->end();
+    } catch (const std::exception& e) {
+      // A recording that could not be completed is a failed log write, as the CSV's would be.
+      if (res.completed || res.message.empty()) res.message = std::string("failsafe log_write: ") + e.what();
+      res.completed = false;
+      res.failsafe = FailsafeReason::kLogWrite;
+    }
+  }
 }
 
 long max_runtime_cycles(const RuntimeSettings& s, double hold) {

@@ -3,6 +3,7 @@
 // Reads what `glidetrack export` writes with a reader nobody here wrote: @mcap/core, the MCAP
 // library of Foxglove (package.json pins it). For a simulate run, a study (the whole study in
 // one file, and one of its logs alone) and a robot run (sim-robot and run-robot on loopback,
+// exported, and recorded live with run-robot --mcap,
 // stepped clock, with the plant's truth), it checks
 //   - a sequential pass (McapStreamReader, chunk CRCs checked): every record parses, from the
 //     Header to the Footer, and the reader ends done;
@@ -310,7 +311,7 @@ async function robotRun(dir) {
       sleep(10);
     }
     run(["run-robot", "run_eq21", "--port", fs.readFileSync(portFile, "utf8").trim(), "--duration", "20", "--out",
-         path.join(dir, "robot"), "--quiet"]);
+         path.join(dir, "robot"), "--quiet", "--mcap"]);
   } finally {
     server.kill("SIGTERM");  // sim-robot writes the rest of plant.csv as it stops
     await exited;
@@ -385,6 +386,17 @@ async function main() {
                    "/timing", "/events", "/plant/state", "/plant/state/pose", "/tf"])
     check(robotTopics && robotTopics.has(t), `robot: topic ${t}`);
   check(robotTopics && !robotTopics.has("/state"), "robot: the runtime's state columns are its estimate, not /state");
+
+  // The same run recorded live (run-robot --mcap): the same channels but the plant's, every
+  // message equal to its row of log.csv, at the same log times as the export's.
+  const liveTopics = await checkFile(
+      path.join(work, "robot", "log.mcap"),
+      [{ csv: readCsv(path.join(work, "robot", "log.csv")), prefix: "", estimate: true }],
+      [{ prefix: "", lines: readEvents(path.join(work, "robot", "events.log")) }], path.join(work, "robot", "run.json"));
+  const exported = [...(robotTopics ? robotTopics.keys() : [])].filter((t) => !t.startsWith("/plant")).sort();
+  const live = [...(liveTopics ? liveTopics.keys() : [])].sort();
+  check(JSON.stringify(live) === JSON.stringify(exported),
+        `robot live: topics ${live.join(" ")} against the export's ${exported.join(" ")}`);
 
   if (failures > 0) {
     console.error(`mcap check: ${failures} checks failed`);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The robot runtime's log survives a kill (docs/robot.md, "Durable logs"): every cycle's row
+// The robot runtime's log survives a kill (docs/robot.md, "Durable logs"), and so does its live
+// MCAP recording up to its last chunk: every cycle's row
 // reaches the kernel as the cycle ends, before the runtime steps the server on, so after
 // `kill -9` in mid-mission the log holds a row for every control period that the server saw
 // end, whole and as the server saw it.
@@ -68,7 +69,7 @@ KilledRun kill_after(const std::string& name, long rows, long fsync_every) {
   if (port == 0) return k;
   k.unix_before = unix_now();
   Child run({"run-robot", k.dir + "/run.yaml", "--port", std::to_string(port), "--out", k.dir + "/run", "--quiet",
-             "--fsync-every", std::to_string(fsync_every)},
+             "--fsync-every", std::to_string(fsync_every), "--mcap"},
             k.dir + "/run.out");
   // Rows show in the file while the mission flies (header + rows lines); a hang guard only.
   const auto guard = std::chrono::steady_clock::now() + std::chrono::duration<double>(120.0 * time_scale());
@@ -158,6 +159,32 @@ void expect_complete_to_the_kill(const KilledRun& k, long rows_waited) {
             << k.server_steps << " periods end\n";
 }
 
+// The live MCAP recording (run-robot --mcap) after the kill: it has no summary, but from its
+// magic on it is whole records up to at most one cut short, and a chunk for every second
+// (10 rows) of log.csv but the last: what a reader without the index (`mcap recover`) reads.
+void expect_mcap_to_the_kill(const KilledRun& k) {
+  const std::string bytes = read_text(k.dir + "/run/log.mcap");
+  const long rows = count_lines(k.dir + "/run/log.csv") - 1;
+  ASSERT_GE(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89MCAP0\r\n", 8));
+  std::size_t at = 8;
+  long chunks = 0;
+  bool footer = false;
+  while (at + 9 <= bytes.size()) {
+    const auto op = static_cast<unsigned char>(bytes[at]);
+    std::uint64_t length = 0;
+    for (int i = 0; i < 8; ++i) length |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + 1 + i])) << (8 * i);
+    if (length > bytes.size() - at - 9) break;  // the record the kill cut short
+    ASSERT_GE(op, 0x01) << "no record at byte " << at;
+    ASSERT_LE(op, 0x0f) << "no record at byte " << at;
+    chunks += op == 0x06;
+    footer = footer || op == 0x02;
+    at += 9 + length;
+  }
+  EXPECT_FALSE(footer) << "a killed recording has no footer";
+  EXPECT_GE(chunks, rows / 10 - 1) << rows << " rows in log.csv";
+}
+
 }  // namespace
 
 TEST(DurableLog, AKilledRuntimeKeepsARowForEveryPeriodTheServerSawEnd) {
@@ -168,5 +195,6 @@ TEST(DurableLog, AKilledRuntimeKeepsARowForEveryPeriodTheServerSawEnd) {
     SCOPED_TRACE("killed after " + std::to_string(rows) + " rows, --fsync-every " + std::to_string(fsync_every));
     const KilledRun k = kill_after("kill9_" + std::to_string(rows), rows, fsync_every);
     expect_complete_to_the_kill(k, rows);
+    expect_mcap_to_the_kill(k);
   }
 }

@@ -123,8 +123,9 @@ class RobotRuntime {
   /// Event lines (connection, failsafe, end) go to this file as they happen, and to stderr if
   /// echo.
   void open_events(const std::string& path, bool echo);
-  /// Hands every row of the log and every event to o as well (live telemetry); o must outlive
-  /// the runtime. Rows go to observers whether or not a log is open.
+  /// Hands every row of the log and every event to o as well (live telemetry, an MCAP
+  /// recording); o must outlive the runtime. Rows go to observers whether or not a log is open.
+  /// An observer that throws from row() or event() ends the run as a failed log write.
   void add_observer(RowObserver& o) { observers_.push_back(&o); }
 
   /// Runs the mission from the launch state x0 and actuator positions u0. `stop` is polled
@@ -150,6 +151,8 @@ class RobotRuntime {
   bool run_ends(double t_cycle, double t, int sig, double hold, double period, RuntimeResult& res);
   // Commands the safe state, flushes the log and fills in the failsafe and link of res.
   void finish(RuntimeResult& res);
+  // Ends every observer; one that fails (a recording) makes the run a failed log write.
+  void end_observers(RuntimeResult& res);
 
   RobotLink& link_;
   RobotCycle& cycle_;

@@ -17,7 +17,9 @@ class RowObserver {
   virtual ~RowObserver() = default;
   /// Once, before the first row: the log's column names, in row order.
   virtual void begin(const std::vector<std::string>& columns) = 0;
-  /// Every row as logged (n = columns().size()). Must not block.
+  /// Every row as logged (n = columns().size()). Must not block. An observer that records
+  /// (robot/mcap_recorder.h) may throw LogWriteError: the runtime ends the run as a failed log
+  /// write.
   virtual void row(const double* values, std::size_t n) = 0;
   /// An event line at run time t [s] (connection, failsafe, end). Must not block.
   virtual void event(double t, const std::string& text) = 0;
