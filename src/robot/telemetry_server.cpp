@@ -280,6 +280,8 @@ class TelemetryServer::Impl {
   std::unique_ptr<McapEvents> events_out_;
   std::size_t events_index_ = 0;
   std::size_t columns_n_ = 0;
+  long t_unix_column_ = -1;
+  bool started_ = false;  // the first row has been drained
   std::vector<double> row_buffer_;
   std::set<WsSession*> ws_;
   std::deque<std::pair<std::uint64_t, std::string>> event_history_;  // the last kEventHistory events
@@ -502,6 +504,8 @@ void TelemetryServer::Impl::drain() {
     events_out_ = std::make_unique<McapEvents>(*sink_, settings_.topic_prefix);
     events_index_ = sink_->channels().size() - 1;
     columns_n_ = columns_.size();
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      if (columns_[i] == "t_unix") t_unix_column_ = static_cast<long>(i);
     const std::string text = advertise();
     for (WsSession* s : ws_) {
       s->advertised(sink_->channels().size());
@@ -509,22 +513,29 @@ void TelemetryServer::Impl::drain() {
     }
   }
   if (!sink_) return;
-  const std::uint64_t epoch0 = epoch0_.load(std::memory_order_relaxed);
   std::size_t n = 0;
   while (const double* row = rows_.front(n)) {
     // Copy out first: the ring slot is free for the control thread once released.
     std::memcpy(row_buffer_.data(), row, n * sizeof(double));
     rows_.release();
-    if (ws_.empty() || n != columns_n_) continue;
-    // The first column of every log is t (loop/log_layout.h).
-    log_->write_row(row_buffer_.data(), n, stamp(epoch0, row_buffer_[0]));
+    if (n != columns_n_) continue;
+    // The first column of every log is t (loop/log_layout.h). A log with the Unix time of its
+    // rows (the runtime's t_unix) sets the start from its first row, as export and the MCAP
+    // recorder do: mission start + t.
+    if (!started_ && t_unix_column_ >= 0) {
+      const double start = row_buffer_[static_cast<std::size_t>(t_unix_column_)] - row_buffer_[0];
+      if (std::isfinite(start) && start > 0.0) epoch0_.store(stamp(0, start), std::memory_order_relaxed);
+    }
+    started_ = true;
+    if (ws_.empty()) continue;
+    log_->write_row(row_buffer_.data(), n, stamp(epoch0_.load(std::memory_order_relaxed), row_buffer_[0]));
   }
   while (const EventSlot* e = events_.front()) {
     const std::string text(e->text, e->length);
     const double t = e->t;
     events_.release();
     const McapLogLevel level = text.rfind("failsafe", 0) == 0 ? McapLogLevel::kError : McapLogLevel::kInfo;
-    events_out_->write(stamp(epoch0, t), level, text, settings_.name, "", 0);
+    events_out_->write(stamp(epoch0_.load(std::memory_order_relaxed), t), level, text, settings_.name, "", 0);
   }
 }
 
