@@ -63,7 +63,39 @@ bool writable_directory(const std::filesystem::path& dir) {
   return true;
 }
 
+CLI::Validator decimal_integer(bool is_unsigned) {
+  return CLI::Validator(
+      [is_unsigned](std::string& text) -> std::string {
+        const bool negative = !is_unsigned && !text.empty() && text[0] == '-';
+        const std::string digits = text.substr(negative ? 1 : 0);
+        bool ok = !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos &&
+                  (digits.size() == 1 || digits[0] != '0');
+        if (ok) {
+          errno = 0;
+          if (is_unsigned) (void)std::strtoull(digits.c_str(), nullptr, 10);
+          else (void)std::strtoll(text.c_str(), nullptr, 10);
+          ok = errno != ERANGE;
+        }
+        if (ok) return {};
+        return is_unsigned ? "expected a whole number >= 0 in decimal digits (no sign, no leading 0, no 0x) of at "
+                             "most 18446744073709551615, got '" + text + "'"
+                           : "expected a whole number in decimal digits (no leading 0, no 0x) within 64 bits, got '" +
+                                 text + "'";
+      },
+      "", "decimal integer");
+}
+
 }  // namespace
+
+void require_decimal_integers(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    // The type name may carry a validator's description after it ("INT:INT in [0 - 1024]").
+    const std::string type = o->get_type_name();
+    const bool is_unsigned = type.rfind("UINT", 0) == 0;
+    if (is_unsigned || type.rfind("INT", 0) == 0) o->check(decimal_integer(is_unsigned));
+  }
+  for (CLI::App* sub : app.get_subcommands({})) require_decimal_integers(*sub);
+}
 
 void install_interrupt_handlers() {
   struct sigaction sa {};

@@ -37,6 +37,12 @@ CLI::Validator finite_below(double bound, const std::string& what);
 /// A finite number in (lo, hi].
 CLI::Validator number_in(double lo, double hi, const std::string& what);
 
+/// Makes every integer option of `app` and its sub-commands (CLI11 type INT or UINT) take
+/// decimal digits only: no 0x or 0b prefix, no leading 0 (CLI11 reads 010 as octal 8), no
+/// sign on an unsigned option (-1 would wrap), and a value that fits its 64 bits (2^64 would
+/// saturate). Anything else is refused at the option (exit 2).
+void require_decimal_integers(CLI::App& app);
+
 /// Creates the output directory `dir` (and its parents) before a run. CLI::ValidationError
 /// (exit 2) naming the option if it is empty, a file, cannot be created or is not writable.
 /// The benchmark commands' options: --split ("train" or "test") and --shard ("I/N"; empty for

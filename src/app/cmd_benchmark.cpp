@@ -156,7 +156,13 @@ int run_merge_command(const BenchmarkOptions& opt) {
   const std::vector<CaseResult> results = merge_shards(shards);
   const ShardFile& first = shards.front();
   // The report needs the benchmark file the shards ran, unchanged.
-  const std::string sha = sha256_file_hex(first.benchmark_file);
+  // The shard names the benchmark file; a device or a pipe there is refused at that key.
+  std::string sha;
+  try {
+    sha = sha256_file_hex(first.benchmark_file);
+  } catch (const ConfigError& e) {
+    throw ConfigError(first.path, 0, "benchmark", e.expectation() + " ('" + first.benchmark_file + "')");
+  }
   if (sha != first.benchmark_sha256)
     throw ConfigError(first.path, 0, "benchmark_sha256",
                       "the benchmark file " + first.benchmark_file + " as the shards ran it, but it has changed since");

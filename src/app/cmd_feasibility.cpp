@@ -18,9 +18,6 @@
 namespace glidetrack::app {
 namespace {
 
-// Most samples of one check (--duration / --step).
-constexpr double kMaxFeasibilitySamples = 1e6;
-
 struct FeasibilityOptions {
   std::string name;
   std::string file;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 #include <cstdlib>
@@ -124,6 +125,17 @@ bool reject_unknown_command(int argc, char** argv) {
   return true;
 }
 
+// What a command printed must have reached its destination: `glidetrack glide > /dev/full`
+// is a failed run (exit 1), not a silent success. A run that failed already keeps its code.
+int checked_stdout(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return code;
+  std::cerr << "error: cannot write the standard output: " << std::strerror(errno ? errno : EIO) << "\n";
+  return code == kExitOk ? kExitFailure : code;
+}
+
 }  // namespace
 
 }  // namespace glidetrack::app
@@ -149,6 +161,7 @@ int main(int argc, char** argv) {
   for (const auto& entry : registry) {
     actions.push_back(entry.setup(app));
   }
+  require_decimal_integers(app);
   if (reject_unknown_command(argc, argv)) return kExitBadInput;
   try {
     app.parse(argc, argv);
@@ -160,7 +173,10 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < registry.size(); ++i) {
     if (app.got_subcommand(registry[i].name)) {
       try {
-        return actions[i]();
+        return checked_stdout(actions[i]());
+      } catch (const glidetrack::OutputPathError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
       } catch (const glidetrack::ConfigError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return kExitBadInput;

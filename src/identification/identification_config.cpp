@@ -20,6 +20,7 @@ long read_int(const ConfigNode& node, const std::string& key, long fallback, lon
 }
 
 constexpr long kMaxLong = std::numeric_limits<long>::max();
+constexpr double kMinReplayStep = 1e-5;  // [s], replay.max_step
 
 double read_non_negative(const ConfigNode& node, const std::string& key, double fallback) {
   return node.has(key) ? node.get_non_negative(key) : fallback;
@@ -177,7 +178,9 @@ IdentificationConfig load_identification_config(const std::string& path) {
     require_map(r, "a map of replay settings");
     r.allow_keys({"max_step", "input_hold", "initial_state", "initial_window", "initial_fit_degree",
                   "estimate_initial_pose"});
-    c.replay.max_step = read_positive(r, "max_step", c.replay.max_step);
+    // At least 1e-5 s: each sample interval is split into steps of at most max_step, and a
+    // step of 1e-9 s asks 10^8 of them per 0.1 s of log (docs/reliability.md, "Limits").
+    if (r.has("max_step")) c.replay.max_step = r.get_double("max_step", kMinReplayStep, 10.0);
     if (r.has("input_hold"))
       c.replay.hold = r.get_choice("input_hold", {"sample", "midpoint"}) == "sample" ? InputHold::kSample
                                                                                    : InputHold::kMidpoint;

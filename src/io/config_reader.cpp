@@ -176,27 +176,16 @@ ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
 ConfigNode::~ConfigNode() = default;
 
 std::string read_input_file(const std::string& path, std::size_t max_bytes, const char* what) {
-  std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st))
-    throw ConfigError(path, 0, "", std::string("expected ") + what + ", got a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const std::string reason = std::filesystem::exists(st) ? "a path that cannot be opened (permission denied?)"
-                                                           : "a path that does not exist";
-    throw ConfigError(path, 0, "", std::string("expected ") + what + ", got " + reason);
+  std::string text, got;
+  switch (read_regular_file(path, max_bytes, text, got)) {
+    case InputRead::kOk: return text;
+    case InputRead::kTooLarge:
+      throw ConfigError(path, 0, "",
+                        std::string("expected ") + what + " of at most " + std::to_string(max_bytes) +
+                            " bytes (docs/reliability.md, \"Limits\"), got a larger file");
+    case InputRead::kRefused: break;
   }
-  // Read at most one byte past the limit: a device such as /dev/zero never ends.
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  const std::size_t got = static_cast<std::size_t>(in.gcount());
-  if (in.bad()) throw ConfigError(path, 0, "", std::string("expected ") + what + ", got a read error");
-  if (got > max_bytes)
-    throw ConfigError(path, 0, "",
-                      std::string("expected ") + what + " of at most " + std::to_string(max_bytes) +
-                          " bytes (docs/reliability.md, \"Limits\"), got a larger file");
-  text.resize(got);
-  return text;
+  throw ConfigError(path, 0, "", std::string("expected ") + what + ", got " + got);
 }
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
@@ -260,6 +249,23 @@ class NodeCounter final : public YAML::EventHandler {
   std::size_t count_ = 0;
 };
 
+// Stops at the start of a document: the handler of the document after the first.
+class SecondDocument final : public YAML::EventHandler {
+ public:
+  struct Found {
+    int line;
+  };
+  void OnDocumentStart(const YAML::Mark& mark) override { throw Found{mark.line >= 0 ? mark.line + 1 : 0}; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
@@ -273,10 +279,18 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
       YAML::Parser parser(in);
       NodeCounter counter(kMaxConfigNodes);
       parser.HandleNextDocument(counter);
+      // Only the first document would be read: a second one (after ---) is refused at its
+      // start, before its text is parsed, so it cannot be silently ignored.
+      SecondDocument second;
+      parser.HandleNextDocument(second);
     }
     impl = std::make_shared<Impl>(YAML::Load(text));
   } catch (const NodeCounter::TooMany&) {
     throw ConfigError(name, 0, "", too_many);
+  } catch (const SecondDocument::Found& f) {
+    throw ConfigError(name, f.line, "",
+                      "expected one YAML document, got a second one starting here (remove the '---' and what follows, "
+                      "or put it in a file of its own)");
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
     throw ConfigError(name, line, "", "expected valid YAML, got a syntax error: " + e.msg);

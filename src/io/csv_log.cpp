@@ -2,6 +2,7 @@
 #include "glidetrack/io/csv_log.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
 
 #include "glidetrack/io/input_files.h"
 
@@ -50,14 +52,47 @@ int sync_directory_of(const std::string& path) {
   return err;
 }
 
+const char* not_writable_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe), not a regular file";
+  if (S_ISSOCK(mode)) return "a socket, not a regular file";
+  if (S_ISBLK(mode)) return "a block device, not a regular file";
+  if (S_ISDIR(mode)) return "a directory, not a regular file";
+  return nullptr;
+}
+
 }  // namespace
+
+OutputPathError::OutputPathError(const std::string& path, const std::string& reason)
+    : std::runtime_error("cannot create '" + path + "': " + reason), path_(path) {}
+
+int open_output_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0)
+    if (const char* kind = not_writable_kind(st.st_mode)) throw OutputPathError(path, std::string("it is ") + kind);
+  // O_NONBLOCK: a FIFO put there meanwhile fails at once (ENXIO) instead of waiting for a reader.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (errno == ENXIO) throw OutputPathError(path, "it is a FIFO (named pipe), not a regular file");
+    throw LogWriteError("cannot open " + path + " for writing: " + std::strerror(errno));
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (::fstat(fd, &st) != 0 || flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw LogWriteError("cannot open " + path + " for writing: " + std::strerror(err));
+  }
+  if (const char* kind = not_writable_kind(st.st_mode)) {
+    ::close(fd);
+    throw OutputPathError(path, std::string("it is ") + kind);
+  }
+  return fd;
+}
 
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns, LogPolicy policy)
     : path_(path), n_columns_(columns.size()), policy_(policy) {
   if (policy_.sync_every < 0 || policy_.sync_every > kMaxSyncEvery)
     throw std::invalid_argument("CsvLog: sync_every must be in [0, " + std::to_string(kMaxSyncEvery) + "]");
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
+  fd_ = open_output_file(path);
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i) header += ',';
@@ -199,13 +234,19 @@ void CsvLog::close() {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw LogWriteError("cannot open " + path + " for writing: " + std::strerror(errno));
-  f << text;
-  f.flush();
-  if (!f) throw LogWriteError("cannot write " + path + ": " + std::strerror(errno));
-  f.close();
-  if (!f) throw LogWriteError("cannot write " + path + ": " + std::strerror(errno));
+  const int fd = open_output_file(path);
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw LogWriteError("cannot write " + path + ": " + std::strerror(err));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0 && errno != EINTR) throw LogWriteError("cannot write " + path + ": " + std::strerror(errno));
 }
 
 std::string csv_location(const std::string& file, long line, const std::string& column) {
@@ -296,11 +337,15 @@ CsvTable read_csv_columns(const std::string& path, const std::vector<std::string
     throw CsvError(path, 0, "",
                    "expected a CSV file of at most " + std::to_string(kMaxCsvFileBytes) +
                        " bytes (docs/reliability.md, \"Limits\"), got " + std::to_string(size) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CsvError(path, 0, "", "expected a readable CSV file, got a path that cannot be opened");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::string text, got;
+  switch (read_regular_file(path, kMaxCsvFileBytes, text, got)) {
+    case InputRead::kOk: break;
+    case InputRead::kTooLarge:
+      throw CsvError(path, 0, "", "expected a CSV file of at most " + std::to_string(kMaxCsvFileBytes) +
+                                      " bytes (docs/reliability.md, \"Limits\"), got a larger file");
+    case InputRead::kRefused:
+      throw CsvError(path, 0, "", "expected a readable CSV file, got " + got);
+  }
   record_input_file(path, text);
 
   const std::string_view all(text);
@@ -326,11 +371,17 @@ CsvTable read_csv_columns(const std::string& path, const std::vector<std::string
   split_cells(line, cells, scratch);
   std::vector<std::string> names;
   for (std::string_view c : cells) names.emplace_back(c);
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (!names[i].empty() && names[i] == names[j])
+  // One pass with a hash map from name to its first column: a header of millions of columns
+  // (within kMaxCsvFileBytes) costs linear time, not quadratic.
+  {
+    std::unordered_map<std::string_view, std::size_t> first_column;
+    first_column.reserve(names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i].empty()) continue;
+      const auto [at, inserted] = first_column.emplace(names[i], i);
+      if (!inserted)
         throw CsvError(path, 1, names[i], "expected each column name once, got it in columns " +
-                                              std::to_string(j + 1) + " and " + std::to_string(i + 1));
+                                              std::to_string(at->second + 1) + " and " + std::to_string(i + 1));
     }
   }
   auto wanted = [&](const std::string& name) {

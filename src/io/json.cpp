@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/io/json.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+
+#include "glidetrack/io/csv_log.h"
 
 namespace glidetrack {
 
@@ -177,8 +181,12 @@ std::string json_text_compact(const Json& value) {
 
 void write_json_file(const std::filesystem::path& path, const Json& value) {
   const std::string text = json_text(value);
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot open " + path.string() + " for writing: " + std::strerror(errno));
+  const int fd = open_output_file(path.string());  // never blocks on a FIFO at the path
+  std::FILE* f = ::fdopen(fd, "wb");
+  if (!f) {
+    ::close(fd);
+    throw std::runtime_error("cannot open " + path.string() + " for writing: " + std::strerror(errno));
+  }
   const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int write_errno = errno;
   const bool closed = std::fclose(f) == 0;

@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/io/sha256.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
+
+#include "glidetrack/io/config_reader.h"
+#include "glidetrack/io/input_files.h"
 
 namespace glidetrack {
 
@@ -121,15 +127,25 @@ std::string sha256_hex(const std::string& bytes) {
 }
 
 std::string sha256_file_hex(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path + " to hash it");
+  // Regular files only: /dev/zero or a FIFO would be hashed for ever.
+  std::string got;
+  const int fd = open_regular_file(path, got);
+  if (fd < 0) throw ConfigError(path, 0, "", "expected a regular file to hash, got " + got);
   Sha256 h;
   std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const std::streamsize got = in.gcount();
-    if (got > 0) h.update(buf.data(), static_cast<std::size_t>(got));
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw ConfigError(path, 0, "", std::string("expected a readable file to hash, got a read error (") +
+                                         std::strerror(err) + ")");
+    }
+    if (n == 0) break;
+    h.update(buf.data(), static_cast<std::size_t>(n));
   }
+  ::close(fd);
   return to_hex(h.digest());
 }
 

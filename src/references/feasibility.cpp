@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/interrupt.h"
 
 namespace glidetrack {
 
@@ -87,6 +88,8 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
   std::vector<std::string> reasons(static_cast<std::size_t>(n));
 
   for (long k = 0; k < n; ++k) {
+    // A stop request is honoured between samples (each is an equilibrium solve).
+    if ((k & 1023) == 0) check_interrupt();
     FeasibilitySample& s = report.samples[static_cast<std::size_t>(k)];
     s.t = st.t_begin + static_cast<double>(k) * st.dt;
     const ReferenceSample r = reference.sample(s.t);

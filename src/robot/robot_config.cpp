@@ -96,6 +96,7 @@ RunRobotConfig read_run_robot_config(const ConfigNode& root) {
   robot.allow_keys({"host", "port", "protocol", "pct_decimals", "servo_decimals", "clock", "connect_timeout",
                     "io_timeout", "send_timeout", "max_owed", "reconnect"});
   c.link.host = robot.get_string("host");
+  if (c.link.host.empty()) robot.at("host").fail("expected a host name or an IP address, got an empty string");
   c.link.port = static_cast<int>(robot.get_int("port", 1, 65535));
   robot.get_choice("protocol", {"text"});
   c.protocol.pct_decimals = static_cast<int>(robot.get_int_or("pct_decimals", 2, 0, 6));
@@ -113,8 +114,8 @@ RunRobotConfig read_run_robot_config(const ConfigNode& root) {
   const ConfigNode loop = root.at("loop");
   loop.allow_keys({"rate", "duration"});
   c.runtime.rate = loop.get_positive("rate");
-  if (c.runtime.rate > kMaxControlRate)
-    loop.at("rate").fail("expected a rate of at most 1000 Hz, got " + loop.at("rate").describe());
+  if (!(c.runtime.rate >= kMinControlRate && c.runtime.rate <= kMaxControlRate))
+    loop.at("rate").fail("expected a rate in [0.001, 1000] Hz, got " + loop.at("rate").describe());
   c.runtime.duration = loop.get_positive("duration");
   if (c.link.io_timeout >= 1.0 / c.runtime.rate)
     robot.at("io_timeout").fail("expected a read window shorter than the control period " +

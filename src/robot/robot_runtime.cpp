@@ -93,8 +93,8 @@ struct RuntimeLog {
 };
 
 void validate(const RuntimeSettings& s) {
-  if (!(std::isfinite(s.rate) && s.rate > 0.0 && s.rate <= kMaxControlRate))
-    throw std::invalid_argument("runtime: rate must be in (0, 1000] Hz");
+  if (!(std::isfinite(s.rate) && s.rate >= kMinControlRate && s.rate <= kMaxControlRate))
+    throw std::invalid_argument("runtime: rate must be in [0.001, 1000] Hz");
   if (!(std::isfinite(s.duration) && s.duration > 0.0)) throw std::invalid_argument("runtime: duration must be > 0");
   if (s.reconnect_attempts < 0) throw std::invalid_argument("runtime: reconnect attempts must be >= 0");
   if (!(std::isfinite(s.pace) && s.pace >= 0.0)) throw std::invalid_argument("runtime: pace must be >= 0");
@@ -124,8 +124,12 @@ void RobotRuntime::open_log(const std::string& path) {
 
 void RobotRuntime::open_events(const std::string& path, bool echo) {
   if (!path.empty()) {
-    events_ = std::fopen(path.c_str(), "w");
-    if (!events_) throw std::runtime_error("cannot open " + path + " for writing");
+    const int fd = open_output_file(path);  // never blocks on a FIFO at the path
+    events_ = ::fdopen(fd, "w");
+    if (!events_) {
+      ::close(fd);
+      throw std::runtime_error("cannot open " + path + " for writing");
+    }
     events_path_ = path;
   }
   echo_ = echo;

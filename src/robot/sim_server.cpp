@@ -2,6 +2,7 @@
 #include "glidetrack/robot/sim_server.h"
 
 #include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -141,8 +142,12 @@ void SimRobotServer::add_observer(RowObserver& o) {
 
 void SimRobotServer::open_events(const std::string& path, bool echo) {
   if (!path.empty()) {
-    events_ = std::fopen(path.c_str(), "w");
-    if (!events_) throw std::runtime_error("cannot open " + path + " for writing");
+    const int fd = open_output_file(path);  // never blocks on a FIFO at the path
+    events_ = ::fdopen(fd, "w");
+    if (!events_) {
+      ::close(fd);
+      throw std::runtime_error("cannot open " + path + " for writing");
+    }
   }
   echo_events_ = echo;
 }

@@ -120,13 +120,7 @@ Json shard_json(const BenchmarkSpec& spec, const std::string& file_sha256, Split
 }
 
 ShardFile read_shard_json(const std::string& path) {
-  // Read no more than the file holds: the reader reserves its limit.
-  constexpr std::uintmax_t kMaxShardFileBytes = std::uintmax_t{1} << 34;
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-  if (size > kMaxShardFileBytes)
-    throw ConfigError(path, 0, "", "expected a shard file of at most " + std::to_string(kMaxShardFileBytes) + " bytes");
-  const std::string bytes = read_input_file(path, static_cast<std::size_t>(std::max<std::uintmax_t>(size, 1)), "a shard file");
+  const std::string bytes = read_input_file(path, kMaxShardFileBytes, "a shard file");
   ShardFile s;
   s.path = path;
   const ShardReader in{path};

@@ -8,8 +8,10 @@
 
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
+#include "glidetrack/references/feasibility.h"
 #include "glidetrack/simulation/study.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -155,7 +157,12 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
       }
     }
     n.finish();
+    // The weights are drawn from by their sum: a sum that overflows to inf would pick the
+    // last family every time.
     total_weight += f.weight;
+    if (!std::isfinite(total_weight))
+      n.at("weight").fail("expected weights whose sum is finite, got " + n.at("weight").describe() +
+                          ", which makes the sum of the families' weights overflow");
   }
   if (!(total_weight > 0.0)) fam.fail("expected at least one family with a weight > 0");
   fam.finish();
@@ -197,6 +204,15 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
   const ConfigNode feas = root.at("feasibility");
   feas.allow_keys({"step", "max_flagged_share", "pitch_tolerance", "theta_margin"});
   s.feasibility.dt = feas.get_positive("step");
+  // Each case's check takes duration / step samples of about 200 bytes: bounded as the
+  // feasibility command bounds them (docs/reliability.md, "Limits").
+  for (int i = 0; i < kReferenceFamilies; ++i) {
+    const FamilySettings& f = s.families[static_cast<std::size_t>(i)];
+    if (f.weight > 0.0 && !(f.duration / s.feasibility.dt <= kMaxFeasibilitySamples))
+      feas.at("step").fail("expected a step giving at most " + std::to_string(static_cast<long>(kMaxFeasibilitySamples)) +
+                           " samples over a case (duration / step), got " + feas.at("step").describe() + " over " +
+                           shortest_decimal(f.duration) + " s of family " + kFamilyNames[i]);
+  }
   s.max_flagged_share = feas.get_double("max_flagged_share", 0.0, 1.0);
   s.feasibility.pitch_tolerance = feas.get_double_or("pitch_tolerance", s.feasibility.pitch_tolerance);
   s.feasibility.theta_margin = feas.get_double_or("theta_margin", s.feasibility.theta_margin);

@@ -257,3 +257,18 @@ TEST(CliStop, SigintEndsAMissionWithEveryLogCompleteAndRunJson) {
   const std::string info = read_text(dir.file("out/run.json"));
   EXPECT_NE(info.find("\"stop_reason\": \"interrupted\""), std::string::npos) << info;
 }
+
+TEST(CliStop, SigtermEndsFeasibilityWithinASecond) {
+  // Given a check of 10^6 samples (an equilibrium solve each: seconds of work),
+  TempDir dir;
+  Cli cli({"feasibility", "--reference", "eq21", "--duration", "1000000", "--step", "1"}, dir.path());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // when SIGTERM arrives, then the check stops at its next poll with exit 143, having
+  // handled the signal (its message), well before it would have finished.
+  const auto sent = std::chrono::steady_clock::now();
+  cli.signal_it(SIGTERM);
+  EXPECT_EQ(cli.wait(60.0 * time_scale()), 143) << cli.err();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  EXPECT_LT(took, 1.0 * time_scale());
+  EXPECT_NE(cli.err().find("interrupted by signal 15"), std::string::npos) << cli.err();
+}

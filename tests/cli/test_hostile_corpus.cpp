@@ -11,6 +11,7 @@
 //   exit: 2
 //   stderr: scenario.yaml:9: integration.step: expected    (one or more; each must appear)
 //   setup: mkdir out && touch out/linear                   (optional shell lines, run first)
+//   stdout: /dev/full                                      (optional: where stdout goes instead of a file)
 //   === scenario.yaml                                      (files of the case, to the next ===)
 //   ...
 // ${SOURCE} stands for the source tree in commands, setup lines and files.
@@ -48,6 +49,7 @@ struct Case {
   int exit_code = -1;
   std::vector<std::string> stderr_fragments;
   std::vector<std::string> setup;
+  std::string stdout_path;  // empty: a file in the case's directory
   std::vector<std::pair<std::string, std::string>> files;
 };
 
@@ -84,6 +86,7 @@ Case parse_case(const std::string& path) {
     else if (key == "exit") c.exit_code = std::stoi(value);
     else if (key == "stderr") c.stderr_fragments.push_back(value);
     else if (key == "setup") c.setup.push_back(value);
+    else if (key == "stdout") c.stdout_path = value;
     else ADD_FAILURE() << path << ": unknown key '" << key << "'";
   }
   return c;
@@ -127,7 +130,7 @@ Outcome run_case(const Case& c, const std::string& dir, double hang_guard_s) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const std::string err_path = dir + "/stderr.txt", out_path = dir + "/stdout.txt";
+  const std::string err_path = dir + "/stderr.txt", out_path = c.stdout_path.empty() ? dir + "/stdout.txt" : c.stdout_path;
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
@@ -170,9 +173,13 @@ enum class Located { kFileLineKey, kWholeFile, kOption, kOutputPath, kOther };
 
 Located located(const std::string& err) {
   // FILE:LINE: KEY: expected ...
-  if (std::regex_search(err, std::regex("error: [^\\s:]+:[0-9]+: [^\\s:]+: expected "))) return Located::kFileLineKey;
-  // FILE: (top level): expected ...  (the file as a whole: a directory, too large, too many nodes)
-  if (std::regex_search(err, std::regex("error: [^\\s:]+: \\(top level\\): expected "))) return Located::kWholeFile;
+  // (or FILE:LINE: (top level): expected ..., a place in a file outside any key: a second
+  // document; a CSV file's key is its column: FILE:LINE: column NAME: expected ...)
+  if (std::regex_search(err, std::regex("error: [^\\s:]+:[0-9]+: ([^\\s:]+|\\(top level\\)|column [^\\s:]+): expected ")))
+    return Located::kFileLineKey;
+  // FILE: (top level): expected ...  (the file as a whole: a directory, too large, too many nodes;
+  // a CSV file names no key: FILE: expected ...)
+  if (std::regex_search(err, std::regex("error: [^\\s:]+: (\\(top level\\): )?expected "))) return Located::kWholeFile;
   // error: cannot create 'PATH': REASON
   if (std::regex_search(err, std::regex("error: cannot (create|write) '?[^\\s']+'?: "))) return Located::kOutputPath;
   // --option: ... or argument: ... (CLI11 prints its own option errors without "error: ")

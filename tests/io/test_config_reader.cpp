@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // ConfigNode: every error names file, line and key path, and says what was expected.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
 
 #include "glidetrack/io/config_reader.h"
 
@@ -237,9 +241,38 @@ TEST(ConfigReader, IntegerRangesAreCheckedBeforeAnyNarrowing) {
 TEST(ConfigReader, ADirectoryOrAnOversizedFileIsRefusedAsAWhole) {
   ConfigError e = expect_config_error([] { ConfigNode::load_file(GLIDETRACK_SOURCE_DIR "/config"); });
   EXPECT_EQ(e.expectation(), "expected a readable YAML file, got a directory");
-  // A device that never ends is read up to the limit, no further.
+  // A device that never ends is refused before a byte is read, and so is a FIFO, whose open
+  // would otherwise block until a writer came.
   e = expect_config_error([] { ConfigNode::load_file("/dev/zero"); });
+  EXPECT_EQ(e.expectation(),
+            "expected a readable YAML file, got a special file (a device, a pipe or a socket), not a regular file");
+  const std::string fifo = ::testing::TempDir() + "/config_reader_fifo.yaml";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  e = expect_config_error([&] { ConfigNode::load_file(fifo); });
+  EXPECT_NE(e.expectation().find("got a special file"), std::string::npos) << e.what();
+  std::remove(fifo.c_str());
+  // A regular file one byte over the limit is read up to the limit + 1, no further.
+  const std::string big = ::testing::TempDir() + "/config_reader_big.yaml";
+  {
+    std::ofstream f(big, std::ios::binary);
+    f << std::string(kMaxConfigFileBytes + 1, '#');
+  }
+  e = expect_config_error([&] { ConfigNode::load_file(big); });
   EXPECT_NE(e.expectation().find("of at most 1048576 bytes"), std::string::npos) << e.what();
+  std::remove(big.c_str());
+}
+
+TEST(ConfigReader, ASecondDocumentIsRefusedAtItsLine) {
+  // Given a file of two documents, the second with a syntax error, then the error is at the
+  // second one's start, not a syntax error nor a silent success.
+  ConfigError e = expect_config_error([] { ConfigNode::parse("a: 1\nb: 2\n---\nc: [\n", "two.yaml"); });
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key_path(), "");
+  EXPECT_NE(e.expectation().find("expected one YAML document, got a second one"), std::string::npos) << e.what();
+  // A valid second document is refused as well; an explicit start of the only one is fine.
+  EXPECT_EQ(expect_config_error([] { ConfigNode::parse("a: 1\n--- {b: 2}\n", "two.yaml"); }).line(), 2);
+  EXPECT_NO_THROW(ConfigNode::parse("---\na: 1\n...\n", "one.yaml"));
 }
 
 TEST(ConfigReader, TheNodeCountIsBoundedAliasesIncluded) {

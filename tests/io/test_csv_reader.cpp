@@ -88,7 +88,9 @@ TEST(CsvReader, ShortRowsDuplicateNamesEmptyCellsAndHexAreRefused) {
   EXPECT_NE(error_of(temp_file("hex.csv", "t\n0xA\n"), {"t"}).find(":2: column t: expected a number, got '0xA'"),
             std::string::npos);
   EXPECT_NE(error_of(temp_file("empty.csv", ""), {"t"}).find(":1: expected a header line"), std::string::npos);
-  EXPECT_NE(error_of(::testing::TempDir() + "/no/such/file.csv", {"t"}).find("cannot be opened"), std::string::npos);
+  EXPECT_NE(error_of(::testing::TempDir() + "/no/such/file.csv", {"t"}).find("got a path that does not exist"),
+            std::string::npos);
+  EXPECT_NE(error_of("/dev/zero", {"t"}).find("got a special file (a device, a pipe or a socket)"), std::string::npos);
 }
 
 TEST(CsvReader, CrlfLinesAByteOrderMarkSignsAndSpacesAreRead) {

@@ -135,6 +135,24 @@ class CsvError : public ConfigError {
   std::string column_;
 };
 
+/// An output path holds something that is not a file to write: a FIFO (whose open would
+/// block until a reader came), a socket or a block device. The CLI maps it to exit 2.
+class OutputPathError : public std::runtime_error {
+ public:
+  OutputPathError(const std::string& path, const std::string& reason);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// Creates or truncates `path` for writing, without ever blocking: the path is checked with
+/// stat(2) and opened with O_NONBLOCK, then the descriptor is checked and made blocking again.
+/// A FIFO, a socket or a block device there raises OutputPathError; a character device
+/// (/dev/null, or /dev/full, whose writes fail) is accepted, as it cannot block an open.
+/// Other failures to open raise LogWriteError. Returns the descriptor (O_CLOEXEC).
+int open_output_file(const std::string& path);
+
 /// Writes `text` to `path` (replacing it), checking the open, every write and the close.
 /// Throws LogWriteError naming the file and the reason.
 void write_text_file(const std::string& path, const std::string& text);

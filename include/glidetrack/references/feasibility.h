@@ -21,6 +21,9 @@
 
 namespace glidetrack {
 
+/// Most samples of one feasibility check (duration / step, about 200 bytes each).
+inline constexpr double kMaxFeasibilitySamples = 1e6;
+
 struct FeasibilitySettings {
   double t_begin = 0.0;         ///< first sample time [s]
   double t_end = 600.0;         ///< last sample time [s], > t_begin

@@ -69,6 +69,8 @@ struct RuntimeSettings {
 
 /// Highest control rate [Hz].
 inline constexpr double kMaxControlRate = 1000.0;
+/// Lowest control rate [Hz]: a period of at most 1000 s (1e-320 Hz would make it infinite).
+inline constexpr double kMinControlRate = 1e-3;
 /// A server clock is plausible with |t| <= kMaxServerClockTime [s] and a speed (server seconds
 /// per wall-clock second) in [kMinClockSpeed, kMaxClockSpeed].
 inline constexpr double kMaxServerClockTime = 1e9;

@@ -4,6 +4,8 @@
 // (docs/benchmark.md, "Beyond one machine: shards").
 #pragma once
 
+#include <cstddef>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +15,10 @@
 #include "glidetrack/simulation/benchmark_spec.h"
 
 namespace glidetrack {
+
+/// Largest shard.json read [bytes] (docs/reliability.md, "Limits"): a case takes under 1 KiB,
+/// so this holds a million cases, and the merge never reads an unbounded file.
+inline constexpr std::size_t kMaxShardFileBytes = std::size_t{1} << 30;
 
 /// Which cases of a split a shard runs: index k with k % count == number - 1.
 struct Shard {
