@@ -79,6 +79,25 @@ int run_glide(const GlideOptions& opt) {
     return kExitFailure;
   }
   const SteadyGlide& g = *r.glide;
+  // An inverse answer is an equilibrium of the model, not yet one the vehicle can hold: its
+  // inputs must lie in the actuators' ranges.
+  if (opt.inverse) {
+    struct Channel {
+      const char* name;
+      double value;
+      ChannelLimits range;
+      const char* unit;
+    };
+    for (const Channel& c : {Channel{"m0", g.m0, params.actuators.m0, "kg"}, Channel{"rp1", g.rp1, params.actuators.rp1, "m"}}) {
+      if (c.value >= c.range.min && c.value <= c.range.max) continue;
+      std::cerr << "error: the glide at " << significant(opt.glide_angle, 9, kInMessage) << " rad and "
+                << significant(opt.speed, 9, kInMessage) << " m/s needs " << c.name << " = "
+                << significant(c.value, 9, kInMessage) << " " << c.unit << ", outside the actuator range ["
+                << significant(c.range.min, 9, kInMessage) << ", " << significant(c.range.max, 9, kInMessage) << "] "
+                << c.unit << " of " << params.name << " (" << source << ")\n";
+      return kExitFailure;
+    }
+  }
   std::printf("steady glide of %s (%s), delta = 0\n", params.name.c_str(), source.c_str());
   print_line("m0", g.m0, "kg");
   print_line("rp1", g.rp1, "m");

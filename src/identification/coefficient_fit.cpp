@@ -143,6 +143,17 @@ CoefficientFit fit_coefficients(const std::vector<ForceSample>& table, double rh
     const double tss = (y.array() - y.mean()).square().sum();
     lr.r_squared = tss > 0.0 ? 1.0 - rss / tss : (rss == 0.0 ? 1.0 : 0.0);
   }
+  // Loads of 1e300 N square to infinity: a fit that is not finite is refused, never written.
+  for (const CoefficientEstimate& e : fit.estimates)
+    if (!(std::isfinite(e.value) && std::isfinite(e.std_error)))
+      throw std::invalid_argument("(top level): expected loads that give a finite fit, got " + e.symbol + " = " +
+                                  shortest_decimal(e.value) + " (standard error " + shortest_decimal(e.std_error) +
+                                  "): the loads or flow variables are too large to fit");
+  for (const LoadFitResidual& r : fit.residuals)
+    if (!(std::isfinite(r.rms) && std::isfinite(r.max_abs) && std::isfinite(r.r_squared)))
+      throw std::invalid_argument("(top level): expected loads that give a finite fit, got a residual RMS of load " +
+                                  r.load + " = " + shortest_decimal(r.rms) + " " + r.unit +
+                                  ": the loads are too large to fit");
   return fit;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/model/kinematics.h"
 #include "glidetrack/util/format.h"
 
@@ -73,6 +74,13 @@ FlightLog flight_log_from_table(const CsvTable& table, const std::string& source
       throw DataError(csv_location(source, table.line_of(r), table.header[static_cast<std::size_t>(c)]) +
                       ": value is not finite (" + significant(v, 9, kInMessage) +
                       "); remove or fill rows with missing data");
+    // A finite value can still overflow the cost when squared (x = 1e300): every value is
+    // bounded, as a reference or a start is (io/value_bounds.h).
+    const double limit = c == ct ? kMaxReferenceTime : kMaxDistance;
+    if (!(std::abs(v) <= limit))
+      throw DataError(csv_location(source, table.line_of(r), table.header[static_cast<std::size_t>(c)]) +
+                      ": expected a value of magnitude at most " + shortest_decimal(limit) + ", got " +
+                      significant(v, 9, kInMessage));
     return v;
   };
   for (std::size_t r = 0; r < n; ++r) {

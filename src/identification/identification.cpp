@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/identification/identification.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "glidetrack/identification/flight_log.h"
 #include "glidetrack/identification/parameter_choice.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -68,6 +71,12 @@ IdentificationResult identify(const IdentificationProblem& problem,
   r.cost_start = cost(problem.start);
   r.cost_swarm = cost(r.swarm_best);
   r.cost_identified = cost(r.identified);
+  // A cost that is not finite ranks nothing: no vehicle is identified from it.
+  for (const double c : {r.cost_start, r.cost_swarm, r.cost_identified})
+    if (!std::isfinite(c))
+      throw DataError("the identification cost is not finite (start " + shortest_decimal(r.cost_start) + ", swarm " +
+                      shortest_decimal(r.cost_swarm) + ", identified " + shortest_decimal(r.cost_identified) +
+                      "): the logs cannot rank vehicles; no vehicle file written");
   r.identifiability =
       analyse_identifiability(cost, r.identified, indices, problem.identifiability, problem.pso.threads);
 

@@ -541,6 +541,37 @@ Eigen::Vector3d ConfigNode::get_vector3(const std::string& key) const {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
+namespace {
+std::string within(double max_abs, const char* unit) {
+  return "of magnitude at most " + shortest_decimal(max_abs) + " " + unit;
+}
+}  // namespace
+
+std::vector<double> ConfigNode::get_vector(const std::string& key, std::size_t n, double max_abs,
+                                           const char* unit) const {
+  const std::vector<double> v = get_vector(key, n);
+  const std::vector<ConfigNode> e = at(key).elements();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(std::abs(v[i]) <= max_abs)) e[i].fail("expected a number " + within(max_abs, unit) + ", got " + e[i].describe());
+  return v;
+}
+
+Eigen::Vector3d ConfigNode::get_vector3(const std::string& key, double max_abs, const char* unit) const {
+  const std::vector<double> v = get_vector(key, 3, max_abs, unit);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+double ConfigNode::get_bounded(const std::string& key, double max_abs, const char* unit) const {
+  const ConfigNode c = required_child(key, "a number");
+  const double v = c.as_double();
+  if (!(std::abs(v) <= max_abs)) c.fail("expected a number " + within(max_abs, unit) + ", got " + c.describe());
+  return v;
+}
+
+double ConfigNode::get_bounded_or(const std::string& key, double fallback, double max_abs, const char* unit) const {
+  return has(key) ? get_bounded(key, max_abs, unit) : fallback;
+}
+
 double ConfigNode::get_double_or(const std::string& key, double fallback) const {
   return has(key) ? get_double(key) : fallback;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/model/steady_glide.h"
 #include "glidetrack/util/constants.h"
@@ -210,21 +211,22 @@ InitialCondition read_initial_state(const ConfigNode& node, const GliderModel& m
     const double m0 = sg.get_double("m0");
     const double rp1 = sg.get_double("rp1");
     sg.finish();
-    const Eigen::Vector3d p = node.has("position") ? node.get_vector3("position") : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d p =
+        node.has("position") ? node.get_vector3("position", kMaxDistance, "m") : Eigen::Vector3d::Zero();
     const double psi = node.get_double_or("psi", 0.0);
     const SteadyGlideResult r = solve_steady_glide(model, m0, rp1);
     if (!r) sg.fail("expected inputs (m0, rp1) that have a steady glide, got none: " + r.reason);
     ic.x = r.glide->state(p, psi);
     ic.achieved = Input{m0, rp1, 0.0};
   } else {
-    ic.x.segment<3>(0) = node.get_vector3("position");
+    ic.x.segment<3>(0) = node.get_vector3("position", kMaxDistance, "m");
     const Eigen::Vector3d euler = node.get_vector3("euler");
     if (!(std::abs(euler[1]) < kHalfPi))
       node.at("euler").elements()[1].fail("expected a pitch theta with |theta| < pi/2 (Euler angles are singular there), got " +
                                           node.at("euler").elements()[1].describe());
     ic.x.segment<3>(3) = euler;
-    ic.x.segment<3>(6) = node.get_vector3("v_body");
-    ic.x.segment<3>(9) = node.get_vector3("w_body");
+    ic.x.segment<3>(6) = node.get_vector3("v_body", kMaxBodyRate, "m/s");
+    ic.x.segment<3>(9) = node.get_vector3("w_body", kMaxBodyRate, "rad/s");
     const ConfigNode u = node.at("inputs");
     ic.achieved = read_inputs(u, model.params().actuators);
     u.finish();

@@ -9,12 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/references/linear_glide.h"
 #include "glidetrack/references/lissajous.h"
 #include "glidetrack/references/paper_references.h"
 #include "glidetrack/references/sinusoidal.h"
 #include "glidetrack/references/waypoints.h"
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -32,12 +34,16 @@ std::string seconds(double t) {
 SinusoidAxis read_axis(const ConfigNode& node) {
   if (!node.is_map()) node.fail("expected a map with keys offset, rate, cos, sin, omega, phase");
   SinusoidAxis a;
-  a.offset = node.get_double_or("offset", 0.0);
-  a.rate = node.get_double_or("rate", 0.0);
-  a.cos_amplitude = node.get_double_or("cos", 0.0);
-  a.sin_amplitude = node.get_double_or("sin", 0.0);
+  // Bounded where read, so every sample of the reference (and each error against it) is finite.
+  a.offset = node.get_bounded_or("offset", 0.0, kMaxDistance, "m (rad for theta)");
+  a.rate = node.get_bounded_or("rate", 0.0, kMaxSpeed, "m/s (rad/s for theta)");
+  a.cos_amplitude = node.get_bounded_or("cos", 0.0, kMaxDistance, "m (rad for theta)");
+  a.sin_amplitude = node.get_bounded_or("sin", 0.0, kMaxDistance, "m (rad for theta)");
   a.omega = node.has("omega") ? node.get_non_negative("omega") : 0.0;
-  a.phase = node.get_double_or("phase", 0.0);
+  if (!(a.omega <= kMaxAngularFrequency))
+    node.at("omega").fail("expected a number of magnitude at most " + shortest_decimal(kMaxAngularFrequency) +
+                          " rad/s, got " + node.at("omega").describe());
+  a.phase = node.get_bounded_or("phase", 0.0, kMaxPhase, "rad");
   node.finish();
   return a;
 }
@@ -52,15 +58,10 @@ void check_pitch_axis(const ConfigNode& node, const std::string& key, const Sinu
         .fail("expected theta_d to stay inside (-pi/2, pi/2) rad: rate 0 and |offset| + sqrt(cos^2 + sin^2) < pi/2");
 }
 
-Eigen::Vector4d read_vector4(const ConfigNode& node, const std::string& key) {
-  const std::vector<double> v = node.get_vector(key, 4);
-  return {v[0], v[1], v[2], v[3]};
-}
-
 std::unique_ptr<Reference> read_linear(const ConfigNode& node, const std::string& name) {
   LinearGlideParams p;
-  p.p0 = node.get_vector3("p0");
-  p.velocity = node.get_vector3("velocity");
+  p.p0 = node.get_vector3("p0", kMaxDistance, "m");
+  p.velocity = node.get_vector3("velocity", kMaxSpeed, "m/s");
   p.theta = node.get_double("theta");
   if (!(std::abs(p.theta) < kHalfPi)) node.at("theta").fail("expected |theta| < pi/2 rad");
   return std::make_unique<LinearGlide>(p, name);
@@ -78,12 +79,15 @@ std::unique_ptr<Reference> read_sinusoidal(const ConfigNode& node, const std::st
 
 std::unique_ptr<Reference> read_lissajous(const ConfigNode& node, const std::string& name) {
   LissajousParams p;
-  const std::vector<double> c = node.get_vector("centre", 2);
-  const std::vector<double> a = node.get_vector("amplitude", 2);
+  const std::vector<double> c = node.get_vector("centre", 2, kMaxDistance, "m");
+  const std::vector<double> a = node.get_vector("amplitude", 2, kMaxDistance, "m");
   p.centre = {c[0], c[1]};
   p.amplitude = {a[0], a[1]};
   p.omega = node.get_non_negative("omega");
-  p.phase = node.get_double_or("phase", 0.0);
+  if (!(p.omega <= kMaxAngularFrequency))
+    node.at("omega").fail("expected a number of magnitude at most " + shortest_decimal(kMaxAngularFrequency) +
+                          " rad/s, got " + node.at("omega").describe());
+  p.phase = node.get_bounded_or("phase", 0.0, kMaxPhase, "rad");
   p.z = read_optional_axis(node, "z");
   p.theta = read_optional_axis(node, "theta");
   check_pitch_axis(node, "theta", p.theta);
@@ -106,10 +110,22 @@ std::unique_ptr<Reference> read_waypoints(const ConfigNode& node, const std::str
       row.fail("expected 5 numbers [t, x, y, z, theta] (theta in rad), got " + std::to_string(values.size()));
     Waypoint w;
     w.t = values[0].as_double();
+    if (!(std::abs(w.t) <= kMaxReferenceTime))
+      values[0].fail("expected a time of magnitude at most " + shortest_decimal(kMaxReferenceTime) + " s, got " +
+                     values[0].describe());
     for (int k = 0; k < 4; ++k) w.P[k] = values[static_cast<std::size_t>(k) + 1].as_double();
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(w.P[k]) <= kMaxDistance))
+        values[static_cast<std::size_t>(k) + 1].fail("expected a position of magnitude at most " +
+                                                     shortest_decimal(kMaxDistance) + " m, got " +
+                                                     values[static_cast<std::size_t>(k) + 1].describe());
     if (!(std::abs(w.P[3]) < kHalfPi)) values[4].fail("expected |theta| < pi/2 rad");
     if (i > 0 && !(w.t > points.back().t))
       values[0].fail("expected times strictly increasing: " + seconds(w.t) + " after " + seconds(points.back().t));
+    // Closer waypoints make the spline's slopes overflow (1e-300 s apart: infinite velocity).
+    if (i > 0 && !(w.t - points.back().t >= kMinWaypointSpacing))
+      values[0].fail("expected waypoints at least " + shortest_decimal(kMinWaypointSpacing) + " s apart, got " +
+                     seconds(w.t) + " after " + seconds(points.back().t));
     points.push_back(w);
   }
   SplineEndConditions ends;
@@ -119,7 +135,8 @@ std::unique_ptr<Reference> read_waypoints(const ConfigNode& node, const std::str
     if (!node.has(key)) continue;
     if (ends.kind == SplineEnd::kNatural)
       node.at(key).fail(std::string(key) + " applies to end_condition: clamped only");
-    (std::string(key) == "start_velocity" ? ends.start_velocity : ends.end_velocity) = read_vector4(node, key);
+    const std::vector<double> v = node.get_vector(key, 4, kMaxSpeed, "m/s (rad/s for theta)");
+    (std::string(key) == "start_velocity" ? ends.start_velocity : ends.end_velocity) = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
   }
   try {
     return std::make_unique<WaypointReference>(std::move(points), ends, name);

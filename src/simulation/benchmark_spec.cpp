@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/io/scenario_file.h"
 #include "glidetrack/io/vehicle_file.h"
 #include "glidetrack/simulation/study.h"
@@ -181,8 +182,8 @@ BenchmarkSpec read_benchmark(const ConfigNode& root) {
   CaseDraws& d = s.draws;
   const ConfigNode start = root.at("start");
   start.allow_keys({"offset", "depth_offset", "heading_error"});
-  d.offset = start.get_non_negative("offset");
-  d.depth_offset = start.get_non_negative("depth_offset");
+  d.offset = start.get_double("offset", 0.0, kMaxDistance);
+  d.depth_offset = start.get_double("depth_offset", 0.0, kMaxDistance);
   d.heading_error = start.get_double("heading_error", 0.0, kPi);
   start.finish();
   read_plant_spreads(root.at("perturbation"), d, s.vehicle);

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/loop/log_layout.h"
 #include "glidetrack/loop/plant_simulator.h"
 #include "glidetrack/loop/run_loop.h"
@@ -196,7 +197,7 @@ ExperimentStudy read_experiment_study(const ConfigNode& root) {
   e.sim = read_simulation_settings(root, e.model.actuators);
   if (root.has("feedback"))
     e.feedback = root.get_choice("feedback", {"estimate", "truth"}) == "truth" ? Feedback::kTruth : Feedback::kEstimate;
-  if (root.has("initial_v_body")) e.initial_v_B = root.get_vector3("initial_v_body");
+  if (root.has("initial_v_body")) e.initial_v_B = root.get_vector3("initial_v_body", kMaxBodyRate, "m/s");
   e.tank = load_tank(root.get_file("tank"));
   e.sensors = load_sensor_config(root.get_file("sensors"));
   e.estimator = load_estimator_params(root.get_file("estimator"));
@@ -206,11 +207,11 @@ ExperimentStudy read_experiment_study(const ConfigNode& root) {
   const std::string type = cur.get_choice("type", {"none", "constant", "gauss_markov"});
   if (type == "constant") {
     e.current.kind = CurrentModel::Kind::kConstant;
-    e.current.mean = cur.get_vector3("mean");
+    e.current.mean = cur.get_vector3("mean", kMaxCurrentSpeed, "m/s");
   } else if (type == "gauss_markov") {
     e.current.kind = CurrentModel::Kind::kGaussMarkov;
-    e.current.mean = cur.get_vector3("mean");
-    e.current.sigma = cur.get_vector3("sigma");
+    e.current.mean = cur.get_vector3("mean", kMaxCurrentSpeed, "m/s");
+    e.current.sigma = cur.get_vector3("sigma", kMaxCurrentSpeed, "m/s");
     for (int i = 0; i < 3; ++i)
       if (!(e.current.sigma[i] >= 0.0)) cur.at("sigma").fail("expected standard deviations >= 0");
     e.current.tau = cur.get_positive("tau");

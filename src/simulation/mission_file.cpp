@@ -7,6 +7,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "glidetrack/io/value_bounds.h"
 #include "glidetrack/control/controller_config.h"
 #include "glidetrack/io/param_reader.h"
 #include "glidetrack/io/scenario_file.h"
@@ -258,19 +259,22 @@ Vector12 read_start(const ConfigNode& st) {
   if (!st.is_map()) st.fail("expected a map {x, y, z, psi, speed}, got " + st.describe());
   st.allow_keys({"x", "y", "z", "psi", "speed"});
   Vector12 x0 = Vector12::Zero();
-  x0[kX] = st.get_double("x");
-  x0[kY] = st.get_double("y");
+  x0[kX] = st.get_bounded("x", kMaxDistance, "m");
+  x0[kY] = st.get_bounded("y", kMaxDistance, "m");
   x0[kZ] = st.get_non_negative("z");
+  if (!(x0[kZ] <= kMaxDistance)) st.at("z").fail("expected a depth of at most " + shortest_decimal(kMaxDistance) + " m, got " + st.at("z").describe());
   x0[kPsi] = st.get_double("psi", -kPi, kPi);
   x0[kV1] = st.get_non_negative("speed");
+  if (!(x0[kV1] <= kMaxSpeed)) st.at("speed").fail("expected a speed of at most " + shortest_decimal(kMaxSpeed) + " m/s, got " + st.at("speed").describe());
   return x0;
 }
 
 CurrentModel read_current(const ConfigNode& c, const SimulationSettings& sim) {
   if (!c.is_map()) c.fail("expected a map {velocity, shear}, got " + c.describe());
   c.allow_keys({"velocity", "shear"});
-  const Eigen::Vector3d velocity = c.get_vector3("velocity");
-  const Eigen::Vector3d shear = c.has("shear") ? c.get_vector3("shear") : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d velocity = c.get_vector3("velocity", kMaxCurrentSpeed, "m/s");
+  const Eigen::Vector3d shear =
+      c.has("shear") ? c.get_vector3("shear", kMaxCurrentSpeed, "(m/s)/m") : Eigen::Vector3d::Zero();
   const CurrentModel model = CurrentModel::sheared(velocity, shear);
   if (model.kind != CurrentModel::Kind::kNone && sim.integrator != IntegratorKind::kRk4)
     c.fail("expected no current with integration.method dopri5 (a water current needs rk4)");

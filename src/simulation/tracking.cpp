@@ -7,6 +7,7 @@
 
 #include "glidetrack/loop/control_cycle.h"
 #include "glidetrack/loop/log_layout.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -85,6 +86,20 @@ TrackingResult track(const GliderModel& plant_model, Controller& controller, con
   out.run = run_loop(plant, settings.sim, policy, sink, [](double) {});
   out.metrics = metrics.result();
   out.actuators = use.result();
+  // A finite state can still square to infinity (a start 1e200 m off the reference): a run
+  // whose metrics are not finite has failed, and is never reported as completed.
+  const TrackingMetrics& m = out.metrics;
+  const char* bad = !std::isfinite(m.e_z)       ? "e_z"
+                    : !std::isfinite(m.e_rho)   ? "e_rho"
+                    : !std::isfinite(m.e_theta) ? "e_theta"
+                    : !std::isfinite(m.xi)      ? "xi"
+                    : !std::isfinite(m.max_e_rho) ? "max_e_rho"
+                                                  : nullptr;
+  if (bad && out.run.reason == StopReason::kCompleted) {
+    out.run.reason = StopReason::kNonFinite;
+    out.run.message = std::string("non-finite tracking metric ") + bad + " at the end of the run (t = " +
+                      shortest_decimal(out.run.t_end) + " s); run failed";
+  }
   return out;
 }
 

@@ -166,11 +166,15 @@ Outcome run_case(const Case& c, const std::string& dir, double hang_guard_s) {
 
 // How the message locates the problem: a place in a file, a file as a whole, an option or a
 // command-line argument, an output path.
-enum class Located { kFileLineKey, kWholeFile, kOption, kOutputPath, kOther };
+enum class Located { kFileLineKey, kFileKey, kWholeFile, kOption, kOutputPath, kOther };
 
 Located located(const std::string& err) {
   // FILE:LINE: KEY: expected ...
   if (std::regex_search(err, std::regex("error: [^\\s:]+:[0-9]+: [^\\s:]+: expected "))) return Located::kFileLineKey;
+  // FILE:LINE: column NAME: expected ...  (a CSV: its line and column)
+  if (std::regex_search(err, std::regex("error: [^\\s:]+:[0-9]+: column [^\\s:]+: expected "))) return Located::kFileLineKey;
+  // FILE.json: KEY: expected ...  (a JSON file, read whole: the key path says where)
+  if (std::regex_search(err, std::regex("error: [^\\s:]+\\.json: [^\\s:]+: expected "))) return Located::kFileKey;
   // FILE: (top level): expected ...  (the file as a whole: a directory, too large, too many nodes)
   if (std::regex_search(err, std::regex("error: [^\\s:]+: \\(top level\\): expected "))) return Located::kWholeFile;
   // error: cannot create 'PATH': REASON
@@ -189,7 +193,7 @@ TEST(HostileCorpus, EveryCaseEndsWithItsExitCodeAndMessage) {
   std::sort(paths.begin(), paths.end());
   ASSERT_GE(paths.size(), 40u);
   const bool emulated = time_scale() > 1.0;
-  int total = 0, exit2 = 0, exit1 = 0, file_line_key = 0, whole_file = 0, option = 0, output_path = 0;
+  int total = 0, exit2 = 0, exit1 = 0, file_line_key = 0, file_key = 0, whole_file = 0, option = 0, output_path = 0;
   int exit0 = 0, crashed = 0, hung = 0, over_memory = 0;
   double slowest = 0.0;
   long largest_kb = 0;
@@ -220,6 +224,7 @@ TEST(HostileCorpus, EveryCaseEndsWithItsExitCodeAndMessage) {
       ++exit2;
       switch (located(o.err)) {
         case Located::kFileLineKey: ++file_line_key; break;
+        case Located::kFileKey: ++file_key; break;
         case Located::kWholeFile: ++whole_file; break;
         case Located::kOption: ++option; break;
         case Located::kOutputPath: ++output_path; break;
@@ -235,10 +240,11 @@ TEST(HostileCorpus, EveryCaseEndsWithItsExitCodeAndMessage) {
     if (o.max_rss_kb > largest_kb) largest_kb = o.max_rss_kb, largest_name = c.name;
   }
   std::printf(
-      "hostile corpus: %d cases; %d exit 2 with the expectation and its place (%d file:line: key, %d whole file, %d "
-      "option, %d output path); %d exit 1 (documented: write errors); %d exit 0, %d crash, %d hang, %d above "
+      "hostile corpus: %d cases; %d exit 2 with the expectation and its place (%d file:line: key, %d json file: key, "
+      "%d whole file, %d "
+      "option, %d output path); %d exit 1 (documented failed runs); %d exit 0, %d crash, %d hang, %d above "
       "200 MB%s. Slowest %.2f s (%s), largest %.1f MB (%s)\n",
-      total, exit2, file_line_key, whole_file, option, output_path, exit1, exit0, crashed, hung, over_memory,
+      total, exit2, file_line_key, file_key, whole_file, option, output_path, exit1, exit0, crashed, hung, over_memory,
       emulated ? " (memory not measured under emulation)" : "", slowest, slowest_name.c_str(),
       static_cast<double>(largest_kb) / 1024.0, largest_name.c_str());
 }

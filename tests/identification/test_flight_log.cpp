@@ -220,3 +220,11 @@ TEST(VehicleParameters, TailTermsActOnlyOnAVehicleWithATailAndAddedMassesStayNon
   negative.rigid.added_mass.Z_wdot = -1.0;
   EXPECT_THROW(validate(negative), std::invalid_argument);
 }
+
+TEST(FlightLog, AFiniteValueTooLargeToSquareIsNamedByRowAndColumn) {
+  // x = 1e300 squared to an infinite cost for every vehicle; identify then ranked nothing.
+  std::string text = kHeader;
+  text += "0,0,0,0,0,0,0,0,0,0,0,0,0\n0.1,1e300,0,0,0,0,0,0,0,0,0,0,0\n0.2,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  const std::string e = error_of(temp_file("huge.csv", text));
+  EXPECT_NE(e.find("huge.csv:3: column x: expected a value of magnitude at most 1000000"), std::string::npos) << e;
+}

@@ -161,3 +161,34 @@ TEST(ReferenceReader, RadiansAreNotDegrees) {
   EXPECT_NO_THROW(read("reference:\n  type: sinusoidal\n  theta: {sin: -0.349, omega: 0.1}\n"));
   EXPECT_THROW(read("reference:\n  type: sinusoidal\n  theta: {sin: -20, omega: 0.1}\n"), ConfigError);
 }
+
+TEST(ReferenceReader, NumbersBeyondTheirBoundsAreRefusedAtTheirKey) {
+  // Each of these ran to a "completed" run with NaN or infinity in its log.
+  struct Case {
+    const char* yaml;
+    const char* key;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"reference:\n  type: waypoints\n  points:\n    - [0, 0, 0, 0, 0]\n    - [1e-300, 1, 0, 0, 0]\n",
+       "reference.points[1][0]", "at least 1e-06 s apart"},
+      {"reference:\n  type: waypoints\n  points:\n    - [0, 0, 0, 0, 0]\n    - [10, 1e300, 0, 0, 0]\n",
+       "reference.points[1][1]", "at most 1000000 m"},
+      {"reference:\n  type: waypoints\n  points:\n    - [0, 0, 0, 0, 0]\n    - [1e10, 1, 0, 0, 0]\n",
+       "reference.points[1][0]", "expected a time of magnitude at most"},
+      {"reference:\n  type: sinusoidal\n  z: {offset: 1e308}\n", "reference.z.offset", "at most 1000000 m"},
+      {"reference:\n  type: sinusoidal\n  x: {rate: 1e3}\n", "reference.x.rate", "at most 100 m/s"},
+      {"reference:\n  type: sinusoidal\n  x: {sin: 1, omega: 1e5}\n", "reference.x.omega", "at most 1000 rad/s"},
+      {"reference:\n  type: linear\n  p0: [0, 0, 1e200]\n  velocity: [0.05, 0, 0]\n  theta: 0\n", "reference.p0[2]",
+       "at most 1000000 m"},
+      {"reference:\n  type: lissajous\n  centre: [0, 0]\n  amplitude: [1e300, 1]\n  omega: 0.01\n",
+       "reference.amplitude[0]", "at most 1000000 m"},
+  };
+  for (const Case& c : cases) {
+    const ConfigError e = error_of(c.yaml);
+    EXPECT_EQ(e.key_path(), c.key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.what), std::string::npos) << e.what();
+  }
+  // The bounds themselves are accepted.
+  EXPECT_NO_THROW(read("reference:\n  type: sinusoidal\n  x: {rate: 100}\n  z: {offset: 1e6}\n"));
+}

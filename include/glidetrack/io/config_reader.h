@@ -125,9 +125,16 @@ class ConfigNode {
   /// A sequence of exactly n numbers.
   std::vector<double> get_vector(const std::string& key, std::size_t n) const;
   Eigen::Vector3d get_vector3(const std::string& key) const;
+  /// A sequence of exactly n numbers, each of magnitude at most max_abs [unit]; ConfigError at
+  /// the first element beyond it.
+  std::vector<double> get_vector(const std::string& key, std::size_t n, double max_abs, const char* unit) const;
+  Eigen::Vector3d get_vector3(const std::string& key, double max_abs, const char* unit) const;
+  /// A number of magnitude at most max_abs [unit], ConfigError at the key otherwise.
+  double get_bounded(const std::string& key, double max_abs, const char* unit) const;
 
   // Optional keys: the default when absent, otherwise as the required form.
   double get_double_or(const std::string& key, double fallback) const;
+  double get_bounded_or(const std::string& key, double fallback, double max_abs, const char* unit) const;
   long get_int_or(const std::string& key, long fallback) const;
   long get_int_or(const std::string& key, long fallback, long lo, long hi) const;
   bool get_bool_or(const std::string& key, bool fallback) const;
