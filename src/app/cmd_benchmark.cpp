@@ -24,6 +24,7 @@
 #include "run_record.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/scenario_file.h"
+#include "glidetrack/io/input_files.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/simulation/benchmark.h"
 #include "glidetrack/util/interrupt.h"
@@ -131,7 +132,8 @@ int run_benchmark_command(BenchmarkOptions opt) {
         record.extra()["simulation_wall_time_s"] = run_wall;
         if (sharded) {
           try {
-            write_json_file(out / "shard.json", shard_json(spec, sha256_file_hex(opt.file), split, shard, results));
+            write_json_file(out / "shard.json", shard_json(spec, sha256_file_hex(opt.file), split, shard, results,
+                                                           recorded_input_files()));
           } catch (const std::runtime_error& e) {
             throw LogWriteError(e.what());
           }
@@ -160,6 +162,15 @@ int run_merge_command(const BenchmarkOptions& opt) {
   if (sha != first.benchmark_sha256)
     throw ConfigError(first.path, 0, "benchmark_sha256",
                       "the benchmark file " + first.benchmark_file + " as the shards ran it, but it has changed since");
+  // So does every file it pulled in (the vehicle, the presets and theirs): a shard run on a
+  // changed vehicle would merge into a report of another vehicle.
+  for (std::size_t i = 0; i < first.inputs.size(); ++i) {
+    const InputFile& f = first.inputs[i];
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f.path, ec) || sha256_file_hex(f.path) != f.sha256)
+      throw ConfigError(first.path, 0, "inputs[" + std::to_string(i) + "].sha256",
+                        "expected the input file " + f.path + " as the shards ran it, but it has changed since");
+  }
   const ConfigNode root = ConfigNode::load_file(first.benchmark_file);
   BenchmarkSpec spec = read_benchmark(root);
   split_settings(spec, first.split).seed = first.seed;  // the shards' seed, --seed included

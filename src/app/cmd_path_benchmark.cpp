@@ -22,6 +22,7 @@
 #include "run_record.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/json.h"
+#include "glidetrack/io/input_files.h"
 #include "glidetrack/io/sha256.h"
 #include "glidetrack/simulation/benchmark_shards.h"
 #include "glidetrack/simulation/path_benchmark.h"
@@ -108,6 +109,12 @@ int run_command(PathBenchmarkOptions opt) {
       j["seed"] = settings.seed;
       j["cases"] = settings.cases;
       j["shard"] = opt.shard;
+      // Every input file the run read (the benchmark, the vehicle, the guidance and theirs):
+      // the merge refuses shards of files that differ or have changed since.
+      Json files = Json::array();
+      for (const InputFile& f : recorded_input_files())
+        files.push_back({{"path", std::filesystem::absolute(f.path).lexically_normal().string()}, {"sha256", f.sha256}});
+      j["inputs"] = files;
       try {
         write_json_file(out / "shard.json", j);
       } catch (const std::runtime_error& e) {
@@ -128,10 +135,11 @@ int run_merge(const PathBenchmarkOptions& opt) {
   long cases = -1, count = -1;
   std::vector<long> seen;
   std::vector<std::pair<std::string, Shard>> shards;
+  std::vector<std::pair<std::string, std::string>> inputs;  // path, SHA-256: the first shard's
   for (const std::string& dir : opt.shard_dirs) {
     const std::string path = (std::filesystem::path(dir) / "shard.json").string();
     const ConfigNode j = ConfigNode::load_file(path);
-    j.allow_keys({"kind", "benchmark", "benchmark_sha256", "split", "seed", "cases", "shard"});
+    j.allow_keys({"kind", "benchmark", "benchmark_sha256", "split", "seed", "cases", "shard", "inputs"});
     j.get_choice("kind", {"path_benchmark_shard"});
     const std::string f = j.get_string("benchmark"), h = j.get_string("benchmark_sha256");
     const std::string sp = j.get_choice("split", {"train", "test"});
@@ -143,7 +151,19 @@ int run_merge(const PathBenchmarkOptions& opt) {
     } catch (const std::invalid_argument& e) {
       j.at("shard").fail(e.what());
     }
+    std::vector<std::pair<std::string, std::string>> files;
+    const ConfigNode list = j.at("inputs", "a list of input files {path, sha256}");
+    if (!list.is_sequence()) list.fail("expected a list of input files {path, sha256}, got " + list.describe());
+    for (const ConfigNode& e : list.elements()) {
+      e.allow_keys({"path", "sha256"});
+      files.emplace_back(e.get_string("path"), e.get_string("sha256"));
+      e.finish();
+    }
     j.finish();
+    if (file.empty()) inputs = files;
+    else if (files != inputs)
+      throw ConfigError(path, 0, "inputs", "expected the same input files, with the same SHA-256, as " +
+                                               opt.shard_dirs.front());
     if (file.empty()) {
       file = f, sha = h, split_name = sp, seed = sd, cases = n, count = s.count;
     } else if (f != file || h != sha || sp != split_name || sd != seed || n != cases || s.count != count) {
@@ -161,6 +181,12 @@ int run_merge(const PathBenchmarkOptions& opt) {
   if (sha256_file_hex(file) != sha)
     throw ConfigError(opt.shard_dirs.front() + "/shard.json", 0, "benchmark_sha256",
                       "the benchmark file " + file + " as the shards ran it, but it has changed since");
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(inputs[i].first, ec) || sha256_file_hex(inputs[i].first) != inputs[i].second)
+      throw ConfigError(opt.shard_dirs.front() + "/shard.json", 0, "inputs[" + std::to_string(i) + "].sha256",
+                        "expected the input file " + inputs[i].first + " as the shards ran it, but it has changed since");
+  }
   PathBenchmarkSpec spec = read_path_benchmark(ConfigNode::load_file(file));
   const Split split = split_from_string(split_name);
   split_settings(spec, split).seed = seed;

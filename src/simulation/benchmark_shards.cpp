@@ -2,19 +2,24 @@
 #include "glidetrack/simulation/benchmark_shards.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
 #include <system_error>
 
 #include "glidetrack/io/config_reader.h"
+#include "glidetrack/io/value_bounds.h"
+#include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kShardFormat = "glidetrack benchmark shard 1";
+constexpr const char* kShardFormat = "glidetrack benchmark shard 2";
 
 Json outcome_json(const ControllerOutcome& o) {
   return {{"e_rho", o.e_rho},
@@ -55,6 +60,25 @@ struct ShardReader {
     if (!v.is_boolean()) fail(path + "." + key, "true or false");
     return v.get<bool>();
   }
+  // A number >= 0 (at most hi); null (NaN) only where allow_null.
+  double non_negative(const Json& j, const std::string& key, const std::string& path, bool allow_null,
+                      double hi = std::numeric_limits<double>::max()) const {
+    const double v = number(j, key, path);
+    if (std::isnan(v) && allow_null) return v;
+    if (!(v >= 0.0 && v <= hi))
+      fail(path + "." + key, (hi < std::numeric_limits<double>::max() ? "a number from 0 to " + shortest_decimal(hi)
+                                                                        : std::string("a number >= 0")) +
+                                 (allow_null ? " or null" : "") + ", got " + (std::isnan(v) ? "null" : shortest_decimal(v)));
+    return v;
+  }
+  // A number of magnitude at most hi.
+  double bounded(const Json& j, const std::string& key, const std::string& path, double hi) const {
+    const double v = number(j, key, path);
+    if (!(std::abs(v) <= hi))
+      fail(path + "." + key, "a number from -" + shortest_decimal(hi) + " to " + shortest_decimal(hi) + ", got " +
+                                 (std::isnan(v) ? "null" : shortest_decimal(v)));
+    return v;
+  }
   std::string string(const Json& j, const std::string& key, const std::string& path) const {
     const Json& v = at(j, key, path);
     if (!v.is_string()) fail(path + "." + key, "a string");
@@ -76,6 +100,10 @@ Shard parse_shard(const std::string& text) {
   Shard s{whole(text.substr(0, slash)), whole(text.substr(slash + 1))};
   if (!(s.number >= 1 && s.number <= s.count))
     throw std::invalid_argument("expected a shard I/N with whole numbers 1 <= I <= N, got '" + text + "'");
+  // More shards than a split can have cases would be refused by the merge: refuse them here.
+  if (s.count > kMaxBenchmarkCases)
+    throw std::invalid_argument("expected a shard I/N with N <= " + std::to_string(kMaxBenchmarkCases) +
+                                " (the most cases a split has), got '" + text + "'");
   return s;
 }
 
@@ -86,7 +114,7 @@ std::vector<long> shard_cases(long cases, const Shard& shard) {
 }
 
 Json shard_json(const BenchmarkSpec& spec, const std::string& file_sha256, Split split, const Shard& shard,
-                const std::vector<CaseResult>& results) {
+                const std::vector<CaseResult>& results, const std::vector<InputFile>& inputs) {
   Json doc = Json::object();
   doc["format"] = kShardFormat;
   doc["benchmark"] = std::filesystem::absolute(spec.file).lexically_normal().string();
@@ -98,6 +126,10 @@ Json shard_json(const BenchmarkSpec& spec, const std::string& file_sha256, Split
   Json names = Json::array();
   for (const ControllerSpec& c : spec.controllers) names.push_back(c.name);
   doc["controllers"] = names;
+  Json files = Json::array();
+  for (const InputFile& f : inputs)
+    files.push_back({{"path", std::filesystem::absolute(f.path).lexically_normal().string()}, {"sha256", f.sha256}});
+  doc["inputs"] = files;
   Json rows = Json::array();
   for (const CaseResult& r : results) {
     Json outcomes = Json::array();
@@ -163,6 +195,18 @@ ShardFile read_shard_json(const std::string& path) {
     if (!n.is_string()) in.fail("controllers", "a list of controller names");
     s.controllers.push_back(n.get<std::string>());
   }
+  if (s.controllers.empty()) in.fail("controllers", "at least one controller name");
+  const Json& files = in.at(doc, "inputs", "");
+  if (!files.is_array()) in.fail("inputs", "a list of input files {path, sha256}");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string p = "inputs[" + std::to_string(i) + "]";
+    InputFile f;
+    f.path = in.string(files[i], "path", p);
+    f.sha256 = in.string(files[i], "sha256", p);
+    if (f.sha256.size() != 64 || f.sha256.find_first_not_of("0123456789abcdef") != std::string::npos)
+      in.fail(p + ".sha256", "64 lower-case hexadecimal digits");
+    s.inputs.push_back(f);
+  }
   const Json& rows = in.at(doc, "results", "");
   if (!rows.is_array()) in.fail("results", "a list of case results");
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -170,7 +214,12 @@ ShardFile read_shard_json(const std::string& path) {
     const Json& j = rows[i];
     CaseResult r;
     r.index = in.integer(j, "index", p);
+    if (!(r.index >= 0 && r.index < s.cases))
+      in.fail(p + ".index", "a case index from 0 to " + std::to_string(s.cases - 1) + ", got " + std::to_string(r.index));
     r.id = in.string(j, "id", p);
+    char id[40];
+    std::snprintf(id, sizeof id, "%s-%06ld", to_string(s.split), r.index);
+    if (r.id != id) in.fail(p + ".id", std::string("the id of case ") + std::to_string(r.index) + ", '" + id + "'");
     const std::string fam = in.string(j, "family", p);
     int f = 0;
     while (f < kReferenceFamilies && fam != to_string(static_cast<ReferenceFamily>(f))) ++f;
@@ -178,12 +227,12 @@ ShardFile read_shard_json(const std::string& path) {
     r.family = static_cast<ReferenceFamily>(f);
     r.description = in.string(j, "description", p);
     r.label.feasible = in.boolean(j, "feasible", p);
-    r.label.flagged_share = in.number(j, "flagged_share", p);
+    r.label.flagged_share = in.non_negative(j, "flagged_share", p, false, 1.0);
     r.label.issue = in.string(j, "issue", p);
-    r.offset = in.number(j, "offset", p);
-    r.depth_offset = in.number(j, "depth_offset", p);
-    r.heading_error = in.number(j, "heading_error", p);
-    r.current_speed = in.number(j, "current_speed", p);
+    r.offset = in.non_negative(j, "offset", p, false);
+    r.depth_offset = in.bounded(j, "depth_offset", p, kMaxDistance);
+    r.heading_error = in.bounded(j, "heading_error", p, kPi);
+    r.current_speed = in.non_negative(j, "current_speed", p, false);
     const Json& outs = in.at(j, "outcomes", p);
     if (!outs.is_array() || outs.size() != s.controllers.size())
       in.fail(p + ".outcomes", "one outcome per controller (" + std::to_string(s.controllers.size()) + ")");
@@ -191,16 +240,19 @@ ShardFile read_shard_json(const std::string& path) {
       const std::string q = p + ".outcomes[" + std::to_string(k) + "]";
       const Json& o = outs[k];
       ControllerOutcome c;
-      c.e_rho = in.number(o, "e_rho", q);
-      c.e_z = in.number(o, "e_z", q);
-      c.final_e_rho = in.number(o, "final_e_rho", q);
-      c.max_e_rho = in.number(o, "max_e_rho", q);
+      // A run that did not complete may have no errors (null); a completed one has them all.
       c.completed = in.boolean(o, "completed", q);
+      const bool open = !c.completed;
+      c.e_rho = in.non_negative(o, "e_rho", q, open);
+      c.e_z = in.non_negative(o, "e_z", q, open);
+      c.final_e_rho = in.non_negative(o, "final_e_rho", q, open);
+      c.max_e_rho = in.non_negative(o, "max_e_rho", q, open);
       c.euler_limit_samples = in.integer(o, "euler_limit_samples", q);
-      c.tail_at_limit = in.number(o, "tail_at_limit", q);
-      c.tail_travel = in.number(o, "tail_travel", q);
-      c.rp1_travel = in.number(o, "rp1_travel", q);
-      c.m0_travel = in.number(o, "m0_travel", q);
+      if (c.euler_limit_samples < 0) in.fail(q + ".euler_limit_samples", "a count >= 0");
+      c.tail_at_limit = in.non_negative(o, "tail_at_limit", q, open, 1.0);
+      c.tail_travel = in.non_negative(o, "tail_travel", q, open);
+      c.rp1_travel = in.non_negative(o, "rp1_travel", q, open);
+      c.m0_travel = in.non_negative(o, "m0_travel", q, open);
       r.outcomes.push_back(c);
     }
     s.results.push_back(std::move(r));
@@ -222,6 +274,11 @@ std::vector<CaseResult> merge_shards(const std::vector<ShardFile>& shards) {
     if (s.controllers != first.controllers) mismatch("controllers", "the same controllers");
     if (s.shard.count != first.shard.count) mismatch("shard", "the shard count " + std::to_string(first.shard.count));
     if (s.cases != first.cases) mismatch("cases", "the case count " + std::to_string(first.cases));
+    if (s.inputs.size() != first.inputs.size()) mismatch("inputs", "the same input files");
+    for (std::size_t i = 0; i < s.inputs.size(); ++i)
+      if (s.inputs[i].path != first.inputs[i].path || s.inputs[i].sha256 != first.inputs[i].sha256)
+        mismatch("inputs[" + std::to_string(i) + "]", "the input file " + first.inputs[i].path + " with SHA-256 " +
+                                                          first.inputs[i].sha256);
     const ShardFile*& slot = by_number[static_cast<std::size_t>(s.shard.number - 1)];
     if (slot)
       throw ConfigError(s.path, 0, "shard",

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "glidetrack/io/input_files.h"
 #include "glidetrack/io/json.h"
 #include "glidetrack/simulation/benchmark_run.h"
 #include "glidetrack/simulation/benchmark_spec.h"
@@ -19,14 +20,17 @@ struct Shard {
   long number = 1;  ///< 1-based
   long count = 1;
 };
-/// Reads "I/N" with 1 <= I <= N; std::invalid_argument otherwise.
+/// Reads "I/N" with 1 <= I <= N <= kMaxBenchmarkCases (what the merge accepts);
+/// std::invalid_argument otherwise.
 Shard parse_shard(const std::string& text);
 std::vector<long> shard_cases(long cases, const Shard& shard);
 
-/// The partial results of a shard (shard.json): the benchmark file and its hash, the split and
-/// the seed its cases were drawn from, the shard and every case result, numbers exact.
+/// The partial results of a shard (shard.json): the benchmark file and its hash, every input
+/// file the run read with its hash (the benchmark, the vehicle, the presets and every file they
+/// pull in: io/input_files.h), the split and the seed its cases were drawn from, the shard and
+/// every case result, numbers exact.
 Json shard_json(const BenchmarkSpec& spec, const std::string& file_sha256, Split split, const Shard& shard,
-                const std::vector<CaseResult>& results);
+                const std::vector<CaseResult>& results, const std::vector<InputFile>& inputs = {});
 
 /// One shard.json read back.
 struct ShardFile {
@@ -37,14 +41,19 @@ struct ShardFile {
   Shard shard;
   long cases = 0;
   std::vector<std::string> controllers;
+  std::vector<InputFile> inputs;  ///< path (absolute) and SHA-256 of every input file
   std::vector<CaseResult> results;
 };
 /// Reads a shard.json written by shard_json(); ConfigError naming the file and key otherwise.
+/// Every number is validated: an index in [0, cases) with the id the split gives it
+/// ("test-000049"), RMS and end errors, travels and shares >= 0 (null, for a run that stopped
+/// early, only where it did not complete), shares <= 1, a heading error in [-pi, pi].
 ShardFile read_shard_json(const std::string& path);
 
 /// Combines the shards of one split into the results of every case, in case order. Throws
 /// ConfigError naming a shard file if the shards come from different benchmark files,
-/// splits, seeds, controllers or shard counts, if a shard appears twice or one is missing.
+/// splits, seeds, controllers, input files or shard counts, if a shard appears twice or one is
+/// missing.
 std::vector<CaseResult> merge_shards(const std::vector<ShardFile>& shards);
 
 }  // namespace glidetrack
