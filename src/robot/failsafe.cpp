@@ -18,13 +18,14 @@ const char* failsafe_reason_name(FailsafeReason r) {
     case FailsafeReason::kSignal: return "signal";
     case FailsafeReason::kClock: return "clock";
     case FailsafeReason::kLogWrite: return "log_write";
+    case FailsafeReason::kActuatorOutOfRange: return "actuator_out_of_range";
   }
   return "unknown";
 }
 
 std::vector<std::string> failsafe_reason_names() {
   std::vector<std::string> names;
-  for (int code = 0; code <= static_cast<int>(FailsafeReason::kLogWrite); ++code)
+  for (int code = 0; code <= static_cast<int>(FailsafeReason::kActuatorOutOfRange); ++code)
     names.emplace_back(failsafe_reason_name(static_cast<FailsafeReason>(code)));
   return names;
 }
@@ -39,6 +40,26 @@ void validate(const FailsafeSettings& s) {
   if (!(g.length > 0.0 && g.width > 0.0 && g.depth > 0.0 && std::isfinite(g.length) && std::isfinite(g.width) &&
         std::isfinite(g.depth)))
     throw std::invalid_argument("failsafe: tank sizes must be finite and > 0");
+}
+
+std::string actuator_reply_fault(const Input& u, const ActuatorLimits& limits) {
+  struct Channel {
+    const char* name;
+    double value;
+    const ChannelLimits& range;
+    const char* unit;
+  };
+  const Channel channels[] = {{"m0", u.m0, limits.m0, "kg"}, {"rp1", u.rp1, limits.rp1, "m"},
+                              {"delta", u.delta, limits.delta, "rad"}};
+  for (const Channel& c : channels) {
+    const double slack = kActuatorReplyTolerance * (c.range.max - c.range.min);
+    if (c.value >= c.range.min - slack && c.value <= c.range.max + slack) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "actuator reply outside its physical range: %s = %.6g %s (range [%.6g, %.6g] %s)",
+                  c.name, c.value, c.unit, c.range.min, c.range.max, c.unit);
+    return buf;
+  }
+  return {};
 }
 
 bool estimate_in_tank(const Vector12& x, const TankGeometry& tank, double margin) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "glidetrack/util/format.h"
+
 namespace glidetrack {
 
 void to_measurements(const SensorFrame& frame, double t, MeasurementBundle& out) {
@@ -54,9 +56,16 @@ void RobotCycle::trigger(FailsafeReason r, double t, const std::string& message)
 const RobotCycleResult& RobotCycle::step(double t, double dt, const SensorFrame& frame, bool connected) {
   out_.triggered = FailsafeReason::kNone;
 
-  // Actuator positions: as reported, else the actuator model driven by the last command.
+  // Actuator positions: as reported, else the actuator model driven by the last command. A
+  // reported position outside the actuator's physical range is a fault, and is not used.
+  std::string actuator_fault;
+  Input reported{};
   if (frame.ok(SensorChannel::kInputs)) {
-    achieved_ = from_robot(wiring_, frame.inputs);
+    reported = from_robot(wiring_, frame.inputs);
+    actuator_fault = actuator_reply_fault(reported, wiring_.limits);
+  }
+  if (frame.ok(SensorChannel::kInputs) && actuator_fault.empty()) {
+    achieved_ = reported;
   } else if (dt > 0.0) {
     achieved_ = actuator_step(wiring_.limits, achieved_, last_command_, dt);
   }
@@ -65,15 +74,20 @@ const RobotCycleResult& RobotCycle::step(double t, double dt, const SensorFrame&
   if (!connected && !failsafe_.active()) trigger(FailsafeReason::kConnectionLost, t, "no connection to the robot server");
   if (const FailsafeReason r = failsafe_.check_sensors(t, frame); r != FailsafeReason::kNone)
     trigger(r, t, describe_sensor_failsafe(r, failsafe_, t, frame));
+  if (!actuator_fault.empty()) trigger(FailsafeReason::kActuatorOutOfRange, t, actuator_fault);
 
   to_measurements(frame, t, bundle_);
   cycle_.receive(bundle_);
   const State& x_hat = cycle_.observe(dt, achieved_, nullptr);
   if (failsafe_.check_estimate(x_hat.x) != FailsafeReason::kNone) {
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "estimate outside the tank: x = %.3f, y = %.3f, z = %.3f m", x_hat.x[kX],
-                  x_hat.x[kY], x_hat.x[kZ]);
-    trigger(FailsafeReason::kOutsideTank, t, buf);
+    // Millimetres inside any tank; six significant digits for an estimate that has run away
+    // (1e300 m would print 300 digits at "%.3f").
+    auto metres = [](double v) {
+      return std::abs(v) < 1e6 || !std::isfinite(v) ? fixed(v, 3, kInMessage) : significant(v, 6, kInMessage);
+    };
+    trigger(FailsafeReason::kOutsideTank, t,
+            "estimate outside the tank: x = " + metres(x_hat.x[kX]) + ", y = " + metres(x_hat.x[kY]) +
+                ", z = " + metres(x_hat.x[kZ]) + " m");
   }
 
   const CycleResult& r = cycle_.act(t, achieved_, failsafe_.active());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "glidetrack/robot/robot_link.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -21,7 +22,8 @@ RobotLink::RobotLink(const RobotProtocol& protocol, LinkSettings settings)
 }
 
 bool RobotLink::connect(double timeout_s, std::string& error) {
-  stream_ = TcpStream::connect(settings_.host, settings_.port, timeout_s, error);
+  stream_ = TcpStream::connect(settings_.host, settings_.port,
+                               std::max(0.0, std::min(timeout_s, wall_deadline_ - monotonic_now())), error);
   owed_ = 0;
   if (!stream_.valid()) {
     last_error_ = error;
@@ -42,8 +44,9 @@ void RobotLink::disconnect(const std::string& why) {
 
 IoStatus RobotLink::send(std::string_view bytes) {
   if (!stream_.valid()) return IoStatus::kClosed;
-  const IoStatus s =
-      stream_.send_all(bytes, monotonic_now() + (lock_step_ ? settings_.lock_step_timeout : settings_.send_timeout));
+  const IoStatus s = stream_.send_all(
+      bytes, std::min(wall_deadline_,
+                      monotonic_now() + (lock_step_ ? settings_.lock_step_timeout : settings_.send_timeout)));
   if (s != IoStatus::kOk) {
     // A write cut short leaves half a line on the stream: the connection is unusable.
     disconnect(s == IoStatus::kTimeout ? "send timed out (server not reading)" : "send failed: connection closed");
@@ -105,12 +108,13 @@ IoStatus RobotLink::read_sensors(ChannelMask channels, SensorFrame& frame) {
   }
 
   // 3. Replies in order until this cycle's are in or the window closes.
-  const double deadline = monotonic_now() + (lock_step_ ? settings_.lock_step_timeout : settings_.io_timeout);
+  const double window = monotonic_now() + (lock_step_ ? settings_.lock_step_timeout : settings_.io_timeout);
+  const double deadline = std::min(window, wall_deadline_);
   int got = 0;
   while (got < n_req) {
     LineResult kind = LineResult::kNone;
     const IoStatus s = next_line(kind, line, deadline);
-    if (s == IoStatus::kTimeout && lock_step_) {
+    if (s == IoStatus::kTimeout && lock_step_ && deadline == window) {
       disconnect("the stepped server sent no reply for " + std::to_string(settings_.lock_step_timeout) +
                  " s (lock step lost)");
       return IoStatus::kError;

@@ -336,6 +336,11 @@ bool RobotRuntime::run_ends(double t_cycle, double t, int sig, double hold, doub
     res.message = std::string("failsafe ") + failsafe_reason_name(f.reason()) + ": " + f.message();
     return true;
   }
+  if (f.active() && monotonic_now() >= hold_wall_end_) {
+    res.message = std::string("failsafe ") + failsafe_reason_name(f.reason()) + ": " + f.message();
+    event(t_cycle, "failsafe hold cut short at its wall-clock bound (the server's clock advanced too slowly)");
+    return true;
+  }
   if (!f.active() && t >= settings_.duration - 1e-6 * period) {
     res.completed = true;
     return true;
@@ -344,7 +349,8 @@ bool RobotRuntime::run_ends(double t_cycle, double t, int sig, double hold, doub
 }
 
 void RobotRuntime::finish(RuntimeResult& res) {
-  // Every run ends with the safe state commanded.
+  // Every run ends with the safe state commanded, within a bounded wait.
+  link_.set_wall_deadline(monotonic_now() + kFinalSendWall);
   if (link_.connected()) {
     link_.send_command(cycle_.safe_actuators());
     event(res.t_end, res.completed ? "mission complete; safe state commanded" : "run ended; safe state commanded");
@@ -381,6 +387,8 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
                  " s at wall=0)");
   attempts_left_ = settings_.reconnect_attempts;
   stop_ = &stop;
+  hold_wall_end_ = std::numeric_limits<double>::infinity();
+  link_.set_wall_deadline(hold_wall_end_);
   Clock clock;
   if (!start(res, clock)) {
     end_observers(res);
@@ -430,6 +438,11 @@ RuntimeResult RobotRuntime::run(const State& x0, const Input& u0, const std::ato
     const RobotCycleResult& r = cycle_.step(t_cycle, first ? 0.0 : t_cycle - t_prev, frame, connected);
     if (cycle_.failsafe().active() && announced == FailsafeReason::kNone) {
       announced = cycle_.failsafe().reason();
+      // The hold is timed in mission time, which a stepped server that stalls can slow down
+      // without bound: it also ends hold_wall seconds of wall-clock time after the trigger, and
+      // no read, send or reconnection waits past that.
+      hold_wall_end_ = monotonic_now() + hold_wall_bound(hold, clock.stepped, clock.speed, settings_.pace);
+      link_.set_wall_deadline(hold_wall_end_);
       event(t_cycle, std::string("failsafe ") + failsafe_reason_name(announced) + ": " + cycle_.failsafe().message() +
                          "; commanding the safe state (m0 min, rp1 and delta centred)");
     }
@@ -488,6 +501,14 @@ void RobotRuntime::end_observers(RuntimeResult& res) {
       res.failsafe = FailsafeReason::kLogWrite;
     }
   }
+}
+
+double hold_wall_bound(double hold, bool stepped, double speed, double pace) {
+  // A stepped clock paced at `pace` runs the hold in hold / pace of wall time, and an unpaced
+  // one as fast as both sides compute (faster than real time in practice); a free clock at
+  // `speed` in hold / speed.
+  const double rate = stepped ? (pace > 0.0 ? pace : 1.0) : speed;
+  return hold / rate + kHoldWallSlack;
 }
 
 long max_runtime_cycles(const RuntimeSettings& s, double hold) {

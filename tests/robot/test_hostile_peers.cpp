@@ -30,13 +30,20 @@ using namespace glidetrack::test;
 namespace {
 
 // A robot server that answers R,clock, with a given line, every sensor read with a fixed
-// plausible reply, and records the commands. It can close its first connections at once.
+// plausible reply, and records the commands. It can close its first connections at once, give
+// another actuator-position reply, and stall (read on, answer nothing) after `stall_after`
+// replies on each connection.
 // Lines are handled in order, so once a served connection has been closed by the peer every
 // command sent on it has been recorded: tests wait for that, not for a wall-clock time.
 class ScriptedServer {
  public:
-  explicit ScriptedServer(std::string clock_reply, int close_first = 0)
-      : listener_(TcpListener::loopback(0)), clock_(std::move(clock_reply)), close_first_(close_first) {
+  explicit ScriptedServer(std::string clock_reply, int close_first = 0, std::string inputs_reply = "44.5,44.6,0",
+                          long stall_after = -1)
+      : listener_(TcpListener::loopback(0)),
+        clock_(std::move(clock_reply)),
+        close_first_(close_first),
+        inputs_(std::move(inputs_reply)),
+        stall_after_(stall_after) {
     thread_ = std::thread([this] { serve(); });
   }
   ~ScriptedServer() {
@@ -69,6 +76,7 @@ class ScriptedServer {
         continue;
       }
       if (connections_.fetch_add(1) < close_first_) continue;  // closed on the spot
+      long replies = 0;
       for (;;) {
         LineResult k;
         std::string_view line;
@@ -84,7 +92,7 @@ class ScriptedServer {
         else if (l == "R,rpy_rad,") reply = "0,0,0.6947382761967033";
         else if (l == "R,gyroComp_rad,") reply = "0,0,0";
         else if (l == "R,tags,") reply = "0";
-        else if (l == "R,inputs,") reply = "44.5,44.6,0";
+        else if (l == "R,inputs,") reply = inputs_;
         else if (l.rfind("S,inputsPos,", 0) == 0) {
           const std::lock_guard<std::mutex> lock(mutex_);
           commands_.push_back(l);
@@ -92,6 +100,8 @@ class ScriptedServer {
         } else {
           continue;  // steps
         }
+        if (stall_after_ >= 0 && replies >= stall_after_) continue;  // stalled: reads on, answers nothing
+        ++replies;
         reply += "\n";
         if (c.send_all(reply, monotonic_now() + 1.0) != IoStatus::kOk) break;
       }
@@ -102,6 +112,8 @@ class ScriptedServer {
   TcpListener listener_;
   std::string clock_;
   int close_first_;
+  std::string inputs_;
+  long stall_after_;
   std::atomic<int> connections_{0}, ended_{0};
   std::atomic<bool> quit_{false};
   mutable std::mutex mutex_;
@@ -392,4 +404,89 @@ TEST(HostilePeers, ALogThatCannotBeWrittenEndsTheRunWithTheSafeStateCommanded) {
   const CsvTable log = read_csv(dir + "/log.csv");
   EXPECT_GT(log.rows.size(), 10u);
   EXPECT_LT(log.rows.size(), static_cast<std::size_t>(r.cycles));
+}
+
+TEST(HostilePeers, ActuatorPositionsOutsideTheirRangesAreAFault) {
+  // Given a server whose R,inputs, reply puts the pump at -500 %, the mass at 1000 % and the
+  // servo at 720 deg (delta = 12.57 rad)
+  ScriptedServer srv("0,1,1", 0, "-500,1000,720");
+  Pipeline p(no_sensor_timeout());
+  const TextProtocol protocol;
+  RobotLink link(protocol, link_to(srv.port()));
+  RobotRuntime runtime(link, p.cycle, server_clock(60.0));
+  std::atomic<int> stop{0};
+  State x0;
+  x0.x = eq21_launch();
+  // When the run starts
+  const RuntimeResult r = runtime.run(x0, Input{}, stop);
+  // Then the first cycle latches failsafe actuator_out_of_range, naming the channel, and the
+  // estimator never ran on the reported positions: the achieved tail stays in its range
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.failsafe, FailsafeReason::kActuatorOutOfRange);
+  EXPECT_EQ(r.failsafe_time, 0.0);
+  EXPECT_NE(r.message.find("outside its physical range: m0 ="), std::string::npos) << r.message;
+  link.disconnect("run over");
+  ASSERT_TRUE(srv.wait_until_ended(1));
+  ASSERT_FALSE(srv.commands().empty());
+  EXPECT_EQ(srv.commands().back(), safe_command());
+}
+
+TEST(HostilePeers, AStalledSteppedServerCannotStretchTheFailsafeHoldInWallTime) {
+  // Given a stepped server that answers 50 replies per connection and then stalls, and a link
+  // that would wait 30 s for a lock-step reply; the failsafe latches in the first cycle (an
+  // actuator reply out of range), so the 3 s hold is what follows
+  ScriptedServer srv("0,1,1", 0, "-500,1000,720", 50);
+  Pipeline p(no_sensor_timeout());
+  const TextProtocol protocol;
+  LinkSettings ls = link_to(srv.port());
+  ls.lock_step_timeout = 30.0;
+  RobotLink link(protocol, ls);
+  RuntimeSettings rs = server_clock(60.0, 5);
+  RobotRuntime runtime(link, p.cycle, rs);
+  std::atomic<int> stop{0};
+  State x0;
+  x0.x = eq21_launch();
+  // When the run goes on into the stall
+  const double t0 = monotonic_now();
+  const RuntimeResult r = runtime.run(x0, Input{}, stop);
+  const double wall = monotonic_now() - t0;
+  // Then the hold ends at its wall-clock bound (3 s + 1 s on an unpaced stepped clock), long
+  // before 30 s, with fewer than the hold's 30 cycles run
+  const double bound = hold_wall_bound(3.0, true, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(bound, 4.0);
+  EXPECT_EQ(r.failsafe, FailsafeReason::kActuatorOutOfRange);
+  EXPECT_GE(wall, bound - 0.1);
+  EXPECT_LT(wall, bound + 2.0 * time_scale()) << wall << " s";
+  EXPECT_LT(r.cycles, 31);
+  EXPECT_NE(r.message.find("actuator_out_of_range"), std::string::npos) << r.message;
+}
+
+TEST(HostilePeers, TheHoldsWallClockBoundFollowsTheClock) {
+  EXPECT_DOUBLE_EQ(hold_wall_bound(3.0, true, 1.0, 0.0), 3.0 + kHoldWallSlack);    // unpaced stepped
+  EXPECT_DOUBLE_EQ(hold_wall_bound(3.0, true, 1.0, 2.0), 1.5 + kHoldWallSlack);    // paced at 2x
+  EXPECT_DOUBLE_EQ(hold_wall_bound(3.0, false, 0.5, 0.0), 6.0 + kHoldWallSlack);   // free at half speed
+  EXPECT_DOUBLE_EQ(hold_wall_bound(0.0, false, 1000.0, 0.0), kHoldWallSlack);
+}
+
+TEST(HostilePeers, ACycleDoesNotEstimateOnActuatorPositionsOutsideTheirRanges) {
+  // Given a frame whose actuator positions are outside their ranges
+  Pipeline p(no_sensor_timeout());
+  State x0;
+  x0.x = eq21_launch();
+  p.cycle.reset(x0, Input{});
+  SensorFrame frame;
+  frame.reset_status();
+  frame.inputs = RobotActuators{-500.0, 1000.0, 720.0};
+  frame.at(SensorChannel::kInputs) = ReplyStatus::kOk;
+  // When a cycle runs on it
+  const RobotCycleResult& r = p.cycle.step(0.0, 0.0, frame, true);
+  // Then it latches actuator_out_of_range and uses the actuator model, not the reply
+  EXPECT_EQ(r.triggered, FailsafeReason::kActuatorOutOfRange);
+  EXPECT_LE(std::abs(r.achieved.delta), ActuatorLimits::paper().delta.max);
+  EXPECT_EQ(r.command.m0, ActuatorLimits::paper().m0.min);  // the safe state
+  // And positions inside the ranges, rounded as a reply rounds them, are no fault
+  EXPECT_EQ(actuator_reply_fault(Input{ActuatorLimits::paper().m0.max, 0.0, 1.921}, ActuatorLimits::paper()), "");
+  EXPECT_NE(actuator_reply_fault(Input{0.0, 0.0, 12.57}, ActuatorLimits::paper()).find("delta = 12.57 rad"),
+            std::string::npos);
+  EXPECT_NE(actuator_reply_fault(Input{0.0, -0.2, 0.0}, ActuatorLimits::paper()).find("rp1"), std::string::npos);
 }

@@ -11,6 +11,7 @@
 //   clock                   the runtime's clock is implausible (stalled, jumping, absurd); the run
 //                           ends at once, as for a signal
 //   log_write               the log cannot be written (disk full, I/O error); the run ends at once
+//   actuator_out_of_range   an actuator position reply outside the actuator's physical range
 // The first trigger latches. From then on the runtime commands safe_input() (actuator_wiring.h:
 // m0 at its minimum -- positive buoyancy, the robot surfaces -- with rp1 and delta centred),
 // keeps reading and logging, tries to reconnect within its limits, and ends after `hold`.
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "glidetrack/estimation/tank.h"
+#include "glidetrack/model/actuator_limits.h"
 #include "glidetrack/model/state.h"
 #include "glidetrack/robot/sensor_frame.h"
 
@@ -36,10 +38,11 @@ enum class FailsafeReason : int {
   kSignal = 6,
   kClock = 7,
   kLogWrite = 8,
+  kActuatorOutOfRange = 9,
 };
 
 /// "none", "connection_lost", "non_finite_measurement", "sensor_timeout", "outside_tank",
-/// "non_finite_command", "signal", "clock", "log_write".
+/// "non_finite_command", "signal", "clock", "log_write", "actuator_out_of_range".
 const char* failsafe_reason_name(FailsafeReason r);
 /// The name of every code, in code order (index = code): what a log's failsafe column means.
 std::vector<std::string> failsafe_reason_names();
@@ -59,6 +62,16 @@ void validate(const FailsafeSettings& s);
 /// True if the position of x is finite and inside the tank grown by margin on every side
 /// (above the surface included: z >= -margin).
 bool estimate_in_tank(const Vector12& x, const TankGeometry& tank, double margin);
+
+/// Widest excursion of a reported actuator position outside its physical range, as a fraction
+/// of the range: room for the rounding of the reply (a percentage to two decimals, a servo angle
+/// to a tenth of a degree), far below any fault (a tail at 12.57 rad).
+inline constexpr double kActuatorReplyTolerance = 0.01;
+
+/// Empty if the reported inputs u lie inside limits (each channel widened by
+/// kActuatorReplyTolerance of its range, rolling mass ignored), else which channel is outside,
+/// its value and its range.
+std::string actuator_reply_fault(const Input& u, const ActuatorLimits& limits);
 
 /// Tracks when each channel last replied validly and latches the first trigger.
 class FailsafeMonitor {

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 
 #include "glidetrack/robot/robot_protocol.h"
@@ -62,6 +63,12 @@ class RobotLink {
   void set_lock_step(bool on) { lock_step_ = on; }
   bool lock_step() const { return lock_step_; }
 
+  /// No read, send or connection attempt waits past this monotonic time [s] (monotonic_now);
+  /// infinite by default. The failsafe hold sets it, so a stalling server cannot stretch the
+  /// hold in wall-clock time. A read cut short by it is a timeout, never a lost lock step.
+  void set_wall_deadline(double monotonic_s) { wall_deadline_ = monotonic_s; }
+  double wall_deadline() const { return wall_deadline_; }
+
   /// Sends the reads of `channels` in one write and waits until every reply has arrived or
   /// the read window (io_timeout) has passed. Each requested channel's status in `frame` is
   /// set (kTimeout for a missing reply); the others are kNotRequested. Returns kOk, or
@@ -97,6 +104,7 @@ class RobotLink {
   TcpStream stream_;
   long owed_ = 0;
   bool lock_step_ = false;
+  double wall_deadline_ = std::numeric_limits<double>::infinity();
   LinkStats stats_;
   std::string last_error_;
   std::array<char, 512> tx_{};

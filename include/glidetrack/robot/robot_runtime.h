@@ -88,6 +88,16 @@ std::string check_server_clock(const ServerClock& c);
 /// Bounds the log (rows) and the timing statistics before the run starts.
 long max_runtime_cycles(const RuntimeSettings& s, double hold);
 
+/// Slack of the failsafe hold's wall-clock bound [s]: one connection attempt's default wait.
+inline constexpr double kHoldWallSlack = 1.0;
+/// Longest wait for the safe command that ends every run [s, wall].
+inline constexpr double kFinalSendWall = 1.0;
+
+/// Longest wall-clock time [s] a failsafe hold of `hold` mission seconds may last (docs/robot.md,
+/// "Failsafe"): hold / pace + kHoldWallSlack on a stepped clock paced at pace > 0, hold +
+/// kHoldWallSlack on an unpaced stepped clock, hold / speed + kHoldWallSlack on a free clock.
+double hold_wall_bound(double hold, bool stepped, double speed, double pace);
+
 struct RuntimeResult {
   bool completed = false;          ///< the mission ran its full duration without a failsafe
   FailsafeReason failsafe = FailsafeReason::kNone;
@@ -173,6 +183,7 @@ class RobotRuntime {
   std::string log_error_;
   std::string clock_error_;
   const std::atomic<int>* stop_ = nullptr;
+  double hold_wall_end_ = 0.0;  // monotonic time at which a failsafe hold ends at the latest
 };
 
 }  // namespace glidetrack
