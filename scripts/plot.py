@@ -111,6 +111,9 @@ def classify(path):
     if os.path.isfile(path):
         return log_kind(path), path
     if not os.path.isdir(path):
+        if os.path.exists(path):
+            raise BadInput("%s: expected a log file or a directory, got a special file (a pipe, a device or a socket)"
+                           % path)
         raise BadInput("%s: no such file or directory" % path)
     info = _run_json(path)
     if info.get("command") == "identify" or os.path.isfile(os.path.join(path, "convergence.csv")):
@@ -265,6 +268,9 @@ def main(argv=None):
         return 2
     except LogError as e:
         print("plot: %s" % e, file=sys.stderr)
+        return 1
+    except Exception as e:  # noqa: BLE001 -- a figure that cannot be drawn is a failed plot, never a traceback
+        print("plot: %s: cannot draw the figures: %s: %s" % (args.path, type(e).__name__, e), file=sys.stderr)
         return 1
 
 

@@ -86,6 +86,8 @@ def read_log(path, required=LOG_COLUMNS):
     """Reads a log into a dict of column name -> 1-D float array. Raises LogError naming the
     file if it is missing, empty, or lacks one of the required columns."""
     if not os.path.isfile(path):
+        if os.path.exists(path):
+            raise LogError("%s: expected a regular file, got a directory or a special file (a pipe, a device)" % path)
         raise LogError("%s: no such file" % path)
     with open(path) as f:
         header = f.readline().strip().split(",")

@@ -6,7 +6,9 @@
 // open-loop log (simulate, sim-robot's plant), a robot run (with sim-robot's plant.csv: the
 // estimate against the truth). Exit codes: 0 figures written; 1 a log cannot be read or plotting
 // failed; 2 bad input (no such path, nothing to plot, unknown trajectory or trial).
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "cli_support.h"
 #include "command_registry.h"
@@ -40,7 +42,28 @@ constexpr const char* kExamples = R"(Examples, after the README's runs:
   glidetrack plot out/robot --truth out/sim                   # a robot run against sim-robot's truth
 Figures go next to what they plot (or into --out); each file written is printed.)";
 
+// What a path that is neither a regular file nor a directory is, for the message; empty for a
+// regular file, a directory or nothing at all (which the script reports as missing).
+std::string special_file_kind(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  switch (fs::status(path, ec).type()) {
+    case fs::file_type::fifo: return "a named pipe";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::character: return "a character device";
+    default: return "";
+  }
+}
+
 int run_plot(const PlotOptions& opt) {
+  // A pipe or a device is never a log: refuse it here, before a script would block reading it.
+  if (const std::string kind = special_file_kind(opt.path); !kind.empty())
+    throw CLI::ValidationError("path", "expected a log file or a directory, got '" + opt.path + "', which is " + kind);
+  if (!opt.truth.empty())
+    if (const std::string kind = special_file_kind(opt.truth); !kind.empty())
+      throw CLI::ValidationError("--truth", "expected a plant.csv or its directory, got '" + opt.truth + "', which is " +
+                                                kind);
   std::vector<std::string> args = {opt.path, "--format", opt.format, "--trial", std::to_string(opt.trial)};
   if (opt.out_option->count() > 0) {
     prepare_output_dir(opt.out);  // a file, an empty path or an unwritable place: exit 2 before plotting

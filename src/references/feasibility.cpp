@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "glidetrack/util/constants.h"
+#include "glidetrack/util/format.h"
 
 namespace glidetrack {
 
@@ -24,6 +25,13 @@ std::string format(const char* fmt, Args... args) {
   char buf[256];
   std::snprintf(buf, sizeof buf, fmt, args...);
   return buf;
+}
+
+// A number of the report: `decimals` after the point (util/format.h, fixed) while it is below
+// 1e9 in magnitude, else 6 significant digits, so a value of 1e300 prints as "1e+300" and not as
+// 301 digits.
+std::string num(double v, int decimals) {
+  return std::abs(v) < 1e9 || !std::isfinite(v) ? fixed(v, decimals, kInMessage) : significant(v, 6, kInMessage);
 }
 
 // A solver reason with its numbers removed, so that runs of one kind of failure merge.
@@ -200,22 +208,22 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
           v_hi = std::max(v_hi, sq.V);
         }
         // + 0.0 turns a -0 into 0 for printing.
-        iv.detail = format("glide angle %.1f to %.1f deg at V %.3f to %.3f m/s", g_lo * kDegPerRad + 0.0,
-                           g_hi * kDegPerRad + 0.0, v_lo, v_hi);
+        iv.detail = "glide angle " + num(g_lo * kDegPerRad + 0.0, 1) + " to " + num(g_hi * kDegPerRad + 0.0, 1) +
+                    " deg at V " + num(v_lo, 3) + " to " + num(v_hi, 3) + " m/s";
         iv.reason = reasons[static_cast<std::size_t>(k)];
       }
       switch (issue) {
         case FeasibilityIssue::kM0Range:
-          iv.detail = format("range [%.1f, %.1f] g", limits.m0.min * 1e3, limits.m0.max * 1e3);
+          iv.detail = "range [" + num(limits.m0.min * 1e3, 1) + ", " + num(limits.m0.max * 1e3, 1) + "] g";
           break;
         case FeasibilityIssue::kRp1Range:
-          iv.detail = format("range [%.1f, %.1f] mm", limits.rp1.min * 1e3, limits.rp1.max * 1e3);
+          iv.detail = "range [" + num(limits.rp1.min * 1e3, 1) + ", " + num(limits.rp1.max * 1e3, 1) + "] mm";
           break;
-        case FeasibilityIssue::kM0Rate: iv.detail = format("limit %.2f g/s", limits.m0.rate * 1e3); break;
-        case FeasibilityIssue::kRp1Rate: iv.detail = format("limit %.1f mm/s", limits.rp1.rate * 1e3); break;
-        case FeasibilityIssue::kPitchNearVertical: iv.detail = format("threshold %.1f deg", theta_warn * kDegPerRad); break;
+        case FeasibilityIssue::kM0Rate: iv.detail = "limit " + num(limits.m0.rate * 1e3, 2) + " g/s"; break;
+        case FeasibilityIssue::kRp1Rate: iv.detail = "limit " + num(limits.rp1.rate * 1e3, 1) + " mm/s"; break;
+        case FeasibilityIssue::kPitchNearVertical: iv.detail = "threshold " + num(theta_warn * kDegPerRad, 1) + " deg"; break;
         case FeasibilityIssue::kPitchMismatch:
-          iv.detail = format("tolerance %.1f deg", st.pitch_tolerance * kDegPerRad);
+          iv.detail = "tolerance " + num(st.pitch_tolerance * kDegPerRad, 1) + " deg";
           break;
         case FeasibilityIssue::kNoSteadyGlide: break;
       }
@@ -229,15 +237,15 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
       << "] s every " << format("%g", st.dt) << " s: ";
   out << (report.feasible() ? "flyable in steady glide within the limits\n" : "NOT flyable in steady glide everywhere\n");
   if (std::isfinite(report.m0_min)) {
-    out << format("  needed m0 in [%.2f, %.2f] g (limits [%.1f, %.1f] g)\n", report.m0_min * 1e3, report.m0_max * 1e3,
-                  limits.m0.min * 1e3, limits.m0.max * 1e3);
-    out << format("  needed rp1 in [%.2f, %.2f] mm (limits [%.1f, %.1f] mm)\n", report.rp1_min * 1e3,
-                  report.rp1_max * 1e3, limits.rp1.min * 1e3, limits.rp1.max * 1e3);
-    out << format("  max |theta_d - theta_steady| = %.2f deg\n", report.max_pitch_mismatch * kDegPerRad);
+    out << "  needed m0 in [" << num(report.m0_min * 1e3, 2) << ", " << num(report.m0_max * 1e3, 2) << "] g (limits ["
+        << num(limits.m0.min * 1e3, 1) << ", " << num(limits.m0.max * 1e3, 1) << "] g)\n";
+    out << "  needed rp1 in [" << num(report.rp1_min * 1e3, 2) << ", " << num(report.rp1_max * 1e3, 2)
+        << "] mm (limits [" << num(limits.rp1.min * 1e3, 1) << ", " << num(limits.rp1.max * 1e3, 1) << "] mm)\n";
+    out << "  max |theta_d - theta_steady| = " << num(report.max_pitch_mismatch * kDegPerRad, 2) << " deg\n";
   } else {
     out << "  no sample has a steady glide\n";
   }
-  out << format("  flagged %.1f s of %.1f s\n", report.flagged_time, static_cast<double>(n) * st.dt);
+  out << "  flagged " << num(report.flagged_time, 1) << " s of " << num(static_cast<double>(n) * st.dt, 1) << " s\n";
   constexpr std::size_t kMaxListed = 6;
   for (int i = 0; i < kIssues; ++i) {
     const auto issue = static_cast<FeasibilityIssue>(i);
@@ -246,16 +254,16 @@ FeasibilityReport check_feasibility(const GliderModel& model, const ActuatorLimi
     for (const auto& iv : report.intervals) {
       if (iv.issue != issue) continue;
       if (count == 0)
-        out << "  " << to_string(issue) << ": " << format("%.1f s total", report.time_with(issue)) << "\n";
+        out << "  " << to_string(issue) << ": " << num(report.time_with(issue), 1) << " s total\n";
       if (count < kMaxListed) {
-        out << format("    [%.1f, %.1f] s", iv.t_begin, iv.t_end);
+        out << "    [" << num(iv.t_begin, 1) << ", " << num(iv.t_end, 1) << "] s";
         switch (issue) {
-          case FeasibilityIssue::kM0Range: out << format(", worst %.2f g", iv.worst * 1e3); break;
-          case FeasibilityIssue::kRp1Range: out << format(", worst %.2f mm", iv.worst * 1e3); break;
-          case FeasibilityIssue::kM0Rate: out << format(", worst %.3f g/s", iv.worst * 1e3); break;
-          case FeasibilityIssue::kRp1Rate: out << format(", worst %.2f mm/s", iv.worst * 1e3); break;
+          case FeasibilityIssue::kM0Range: out << ", worst " << num(iv.worst * 1e3, 2) << " g"; break;
+          case FeasibilityIssue::kRp1Range: out << ", worst " << num(iv.worst * 1e3, 2) << " mm"; break;
+          case FeasibilityIssue::kM0Rate: out << ", worst " << num(iv.worst * 1e3, 3) << " g/s"; break;
+          case FeasibilityIssue::kRp1Rate: out << ", worst " << num(iv.worst * 1e3, 2) << " mm/s"; break;
           case FeasibilityIssue::kPitchNearVertical:
-          case FeasibilityIssue::kPitchMismatch: out << format(", worst %.2f deg", iv.worst * kDegPerRad); break;
+          case FeasibilityIssue::kPitchMismatch: out << ", worst " << num(iv.worst * kDegPerRad, 2) << " deg"; break;
           case FeasibilityIssue::kNoSteadyGlide: break;
         }
         if (!iv.detail.empty()) out << " (" << iv.detail << ")";

@@ -64,6 +64,15 @@ ErrorBudget read_error_budget(const ConfigNode& root) {
                   "compare_to"});
     BudgetRow r;
     r.name = n.get_string("name");
+    // The name heads a row of table.md: a '|' or a line break would split the table.
+    const bool printable = !r.name.empty() && r.name.size() <= 80 &&
+                           std::all_of(r.name.begin(), r.name.end(), [](char c) {
+                             const auto u = static_cast<unsigned char>(c);
+                             return c != '|' && u >= 0x20 && u != 0x7f;
+                           });
+    if (!printable)
+      n.at("name").fail("expected a row name of 1 to 80 printable characters without '|' (it heads a row of table.md), got " +
+                        n.at("name").describe());
     r.feedback = n.get_choice("feedback", {"truth", "estimate"}) == "truth" ? Feedback::kTruth : Feedback::kEstimate;
     r.perturbed_plant = n.get_choice("plant", {"nominal", "perturbed"}) == "perturbed";
     r.current = n.get_bool("current");
@@ -92,6 +101,10 @@ ErrorBudget read_error_budget(const ConfigNode& root) {
                                [&](const ControllerSpec& c) { return c.name == column; });
         if (it == r.controllers.end()) map.at(column).fail("expected a controller column of the experiment");
         const std::string preset = map.get_string(column);
+        // An unknown preset is this row's mistake, not the presets file's.
+        const ConfigNode known = presets.at("controllers");
+        if (!known.is_map() || !known.has(preset))
+          map.at(column).fail("expected a controller preset of " + e.controller_presets + ", got '" + preset + "'");
         *it = read_controller_presets(presets, {preset}, e.settings.sim.limits).front();
       }
     }
