@@ -21,7 +21,8 @@
 # So every unit test runs sanitized, with the hostile-input corpus, the robot runtime against
 # hostile peers and the two-process robot runs, and the controller property test with 10^4
 # states per preset instead of 10^5 (GLIDETRACK_TEST_PROPERTY_STATES).
-# Under emulation (step 4) the study-level tests but the plant's are left out too, and so are
+# Under emulation (step 4) the study-level tests but the plant's are left out too, and so is the
+# real-time telemetry run (TelemetryRunRobot: it checks wall-clock cycle times), and so are
 # the plot tests (Python draws those figures, whatever the architecture of the CLI); the
 # property test draws 10^4 states per preset there too (under qemu 10^5 take 30-50 s per
 # preset). `bash scripts/sanitize.sh` alone runs all but the fuzzers, install and package
@@ -43,7 +44,7 @@ if [ "${GLIDETRACK_SKIP_SANITIZE:-0}" != "1" ]; then
 fi
 if [ "${GLIDETRACK_SKIP_AARCH64:-0}" != "1" ]; then
   GLIDETRACK_TEST_PROPERTY_STATES="${GLIDETRACK_TEST_PROPERTY_STATES:-10000}" \
-  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|CliPathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.}" \
+  CROSS_TEST_EXCLUDE="${CROSS_TEST_EXCLUDE:-TelemetryRunRobot|PaperStudy|SeawingBenchmark|StraightLeg|PathBenchmark|CliPathBenchmark|example\.mission_compare|SeawingIdentification\.Recovers|ExperimentStudy\.BacksteppingBeatsPid|ErrorBudget\.TheOutputFeedbackLoopMeetsItsTargets|IdentifyCli\.SyntheticStudy|Identifiability\.ReportedStandardErrorsAreCalibrated|^fuzz\.|PlotFixture\.}" \
     bash scripts/cross_aarch64.sh
   if [ "${GLIDETRACK_SKIP_LOAD:-0}" != "1" ]; then
     E2E_TARGETS=qemu bash scripts/e2e_under_load.sh

@@ -308,7 +308,7 @@ TEST(TelemetryServer, ABadAddressOrAPortInUseIsRefusedWithTheAddress) {
 TEST(TelemetryServer, AStalledClientLosesMessagesAndNeitherThePublisherNorAnotherClientWaits) {
   // Given a client that subscribes to everything and then never reads, and one that reads /timing
   TelemetrySettings s = loopback();
-  s.queue_bytes = 256 * 1024;
+  s.queue_bytes = 1024 * 1024;  // 7000 of the reader's frames: slack for a slow (emulated) reader
   s.ring_rows = 1 << 15;
   TelemetryServer server(s, ActuatorLimits::paper());
   server.begin(runtime_log_columns());
@@ -321,12 +321,12 @@ TEST(TelemetryServer, AStalledClientLosesMessagesAndNeitherThePublisherNorAnothe
   ASSERT_TRUE(eventually([&] { return server.clients() == 2; }));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // When 20000 rows (50 MB of messages for the stalled client) are published, 100 every 10 ms
-  // (the reader's share of each poll fits its queue)
+  // (times the time scale of slow targets: the reader's share of each poll fits its queue)
   const int n = 20000;
   std::thread publisher([&] {
     for (int k = 0; k < n; ++k) {
       server.row(runtime_row(0.1 * k).data(), runtime_log_columns().size());
-      if (k % 100 == 99) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (k % 100 == 99) std::this_thread::sleep_for(std::chrono::duration<double>(0.01 * time_scale()));
     }
   });
   // Then the reader gets every one of them, in order
