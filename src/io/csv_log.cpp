@@ -88,6 +88,16 @@ int open_output_file(const std::string& path) {
   return fd;
 }
 
+std::FILE* open_output_stream(const std::string& path) {
+  const int fd = open_output_file(path);  // never blocks on a FIFO at the path
+  std::FILE* f = ::fdopen(fd, "w");
+  if (!f) {
+    ::close(fd);
+    throw std::runtime_error("cannot open " + path + " for writing");
+  }
+  return f;
+}
+
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns, LogPolicy policy)
     : path_(path), n_columns_(columns.size()), policy_(policy) {
   if (policy_.sync_every < 0 || policy_.sync_every > kMaxSyncEvery)

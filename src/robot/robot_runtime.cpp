@@ -124,12 +124,7 @@ void RobotRuntime::open_log(const std::string& path) {
 
 void RobotRuntime::open_events(const std::string& path, bool echo) {
   if (!path.empty()) {
-    const int fd = open_output_file(path);  // never blocks on a FIFO at the path
-    events_ = ::fdopen(fd, "w");
-    if (!events_) {
-      ::close(fd);
-      throw std::runtime_error("cannot open " + path + " for writing");
-    }
+    events_ = open_output_stream(path);
     events_path_ = path;
   }
   echo_ = echo;

@@ -142,12 +142,7 @@ void SimRobotServer::add_observer(RowObserver& o) {
 
 void SimRobotServer::open_events(const std::string& path, bool echo) {
   if (!path.empty()) {
-    const int fd = open_output_file(path);  // never blocks on a FIFO at the path
-    events_ = ::fdopen(fd, "w");
-    if (!events_) {
-      ::close(fd);
-      throw std::runtime_error("cannot open " + path + " for writing");
-    }
+    events_ = open_output_stream(path);
   }
   echo_events_ = echo;
 }

@@ -132,6 +132,15 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+/// Lines in a file (0 if it cannot be read).
+inline long count_lines(const std::string& path) {
+  std::ifstream f(path);
+  long n = 0;
+  std::string line;
+  while (std::getline(f, line)) ++n;
+  return n;
+}
+
 /// Waits (bounded) for a file holding a port number written by sim-robot --port-file.
 inline int wait_for_port_file(const std::string& path, double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

@@ -29,14 +29,6 @@ namespace {
 
 constexpr double kPeriod = 0.1;
 
-long count_lines(const std::string& path) {
-  std::ifstream f(path);
-  long n = 0;
-  std::string line;
-  while (std::getline(f, line)) ++n;
-  return n;
-}
-
 struct KilledRun {
   std::string dir;
   long server_steps = -1;   // steps the server handled (its summary)

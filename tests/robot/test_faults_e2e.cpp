@@ -36,14 +36,6 @@ constexpr double kTimeout = 0.5;
 // must not latch one before the fault under test.
 constexpr double kNoSensorTimeout = 1e6;
 
-long count_lines(const std::string& path) {
-  std::ifstream f(path);
-  long n = 0;
-  std::string line;
-  while (std::getline(f, line)) ++n;
-  return n;
-}
-
 bool wait_for_rows(const std::string& path, long rows, double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (std::chrono::steady_clock::now() < end) {

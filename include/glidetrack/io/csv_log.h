@@ -153,6 +153,10 @@ class OutputPathError : public std::runtime_error {
 /// Other failures to open raise LogWriteError. Returns the descriptor (O_CLOEXEC).
 int open_output_file(const std::string& path);
 
+/// open_output_file() as a stdio stream for writing text (event files); std::runtime_error if
+/// the stream cannot be made.
+std::FILE* open_output_stream(const std::string& path);
+
 /// Writes `text` to `path` (replacing it), checking the open, every write and the close.
 /// Throws LogWriteError naming the file and the reason.
 void write_text_file(const std::string& path, const std::string& text);
