@@ -14,7 +14,9 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "glidetrack/robot/failsafe.h"
 #include "glidetrack/robot/robot_runtime.h"
 #include "glidetrack/util/random.h"
 #include "robot_pipeline.h"
@@ -146,7 +148,8 @@ double hang_guard() { return 800.0; }
 // has sent its lines. Returns the number of runs.
 long feed(HostileServer& srv, const FailsafeSettings& fs) {
   long runs = 0;
-  long by_reason[9] = {};
+  const std::vector<std::string> reasons = failsafe_reason_names();
+  std::vector<long> by_reason(reasons.size(), 0);
   const double end = monotonic_now() + hang_guard();
   Pipeline p(fs);  // each run resets the estimator, the controller and the failsafe
   const TextProtocol protocol;
@@ -170,12 +173,14 @@ long feed(HostileServer& srv, const FailsafeSettings& fs) {
     x0.x = eq21_launch();
     const RuntimeResult r = runtime.run(x0, Input{}, srv.stop_flag());
     EXPECT_GT(r.cycles, 0);
-    ++by_reason[static_cast<int>(r.failsafe)];
+    const auto code = static_cast<std::size_t>(r.failsafe);
+    EXPECT_LT(code, by_reason.size());
+    if (code < by_reason.size()) ++by_reason[code];
     ++runs;
   }
   std::printf("failsafe reasons over %ld runs:", runs);
-  for (int i = 0; i < 9; ++i)
-    if (by_reason[i]) std::printf(" %s %ld", failsafe_reason_name(static_cast<FailsafeReason>(i)), by_reason[i]);
+  for (std::size_t i = 0; i < by_reason.size(); ++i)
+    if (by_reason[i]) std::printf(" %s %ld", reasons[i].c_str(), by_reason[i]);
   std::printf("\n");
   return runs;
 }
