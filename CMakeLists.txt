@@ -184,6 +184,14 @@ if(GLIDETRACK_BUILD_TESTS)
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mcap/run_test.sh $<TARGET_FILE:glidetrack_cli>
               ${GLIDETRACK_NODE_DIR}/node_modules ${PROJECT_BINARY_DIR}/mcap_check ${PROJECT_SOURCE_DIR})
     set_tests_properties(mcap.ExportedFilesReadWithMcapCore PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    # docs/benchmark.md's Slurm job array and merge, taken from the markdown, on a one-node
+    # cluster the script starts and stops (root, slurm-wlm and munge; skipped otherwise). Serial:
+    # its jobs are timed against the node's CPUs.
+    add_test(NAME slurm.TheDocumentedArrayAndMergeMatchASerialRun
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:glidetrack_cli>
+              ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/slurm_check)
+    set_tests_properties(slurm.TheDocumentedArrayAndMergeMatchASerialRun PROPERTIES
+      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
