@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian 12 packages glidetrack needs (skips those already installed). The npm
 # packages (the live page's chart library, the Node.js tests' clients) are installed by the
-# build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test.
+# build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test,
+# Slurm and munge for the benchmark's job-array test (tests/slurm).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -11,6 +12,7 @@ packages=(
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev
   clang libclang-rt-14-dev
   chromium
+  slurm-wlm munge
 )
 # Node and npm for the live page's chart library and the Node.js tests (tests/mcap, tests/telemetry):
 # Debian's, unless an npm is on PATH already (a newer Node kept).
