@@ -186,12 +186,16 @@ if(GLIDETRACK_BUILD_TESTS)
     set_tests_properties(mcap.ExportedFilesReadWithMcapCore PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
     # docs/benchmark.md's Slurm job array and merge, taken from the markdown, on a one-node
     # cluster the script starts and stops (root, slurm-wlm and munge; skipped otherwise). Serial:
-    # its jobs are timed against the node's CPUs.
-    add_test(NAME slurm.TheDocumentedArrayAndMergeMatchASerialRun
-      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:glidetrack_cli>
-              ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/slurm_check)
-    set_tests_properties(slurm.TheDocumentedArrayAndMergeMatchASerialRun PROPERTIES
-      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+    # its jobs are timed against the node's CPUs. Not in the sanitized build: it runs the
+    # benchmark and the merge that the sanitized CLI tests run, and would hold the whole
+    # machine for minutes there.
+    if(NOT GLIDETRACK_SANITIZE)
+      add_test(NAME slurm.TheDocumentedArrayAndMergeMatchASerialRun
+        COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:glidetrack_cli>
+                ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/slurm_check)
+      set_tests_properties(slurm.TheDocumentedArrayAndMergeMatchASerialRun PROPERTIES
+        SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+    endif()
     # The install runs from anywhere, with the sources and the build out of sight.
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
