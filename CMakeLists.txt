@@ -90,8 +90,10 @@ add_custom_command(OUTPUT ${telemetry_page_inc}
   COMMENT "Embedding the telemetry page"
   VERBATIM)
 target_sources(glidetrack PRIVATE ${telemetry_page_inc})
+# Boost (Odeint, Asio, Beast) is header-only and used in src/ only, never in include/: it is
+# left out of the installed package's interface, so find_package(glidetrack) does not need it.
 target_link_libraries(glidetrack PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp Boost::headers Threads::Threads)
+  PRIVATE yaml-cpp $<BUILD_INTERFACE:Boost::headers> Threads::Threads)
 # The headers need C++17; a consumer building with an older standard is raised to it.
 target_compile_features(glidetrack PUBLIC cxx_std_17)
 target_compile_options(glidetrack PRIVATE ${GLIDETRACK_WARNINGS})
@@ -100,7 +102,7 @@ set_target_properties(glidetrack PROPERTIES POSITION_INDEPENDENT_CODE ON)
 file(GLOB_RECURSE GLIDETRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(glidetrack_cli ${GLIDETRACK_APP_SOURCES})
 set_target_properties(glidetrack_cli PROPERTIES OUTPUT_NAME glidetrack)
-target_link_libraries(glidetrack_cli PRIVATE glidetrack::glidetrack CLI11::CLI11 yaml-cpp Threads::Threads)
+target_link_libraries(glidetrack_cli PRIVATE glidetrack::glidetrack CLI11::CLI11 yaml-cpp Boost::headers Threads::Threads)
 target_compile_options(glidetrack_cli PRIVATE ${GLIDETRACK_WARNINGS})
 # The CLI finds config/ and scripts/ relative to its executable (src/app/data_dir.h): in an
 # install under <prefix>/share/glidetrack, in the build tree under share/glidetrack, which
@@ -126,7 +128,7 @@ if(GLIDETRACK_BUILD_TESTS)
       if(area_sources)
         add_executable(test_${area} ${area_sources})
         target_include_directories(test_${area} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-        target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp GTest::gtest GTest::gtest_main Threads::Threads)
+        target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp Boost::headers GTest::gtest GTest::gtest_main Threads::Threads)
         target_compile_options(test_${area} PRIVATE ${GLIDETRACK_WARNINGS})
         target_compile_definitions(test_${area} PRIVATE
           GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

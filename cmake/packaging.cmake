@@ -55,7 +55,7 @@ set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "trajectory tracking for underwater gliding
 
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME glidetrack-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "glidetrack (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.10), libyaml-cpp-dev, libboost-dev (>= 1.74)")
+  "glidetrack (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.10), libyaml-cpp-dev")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "trajectory tracking for underwater gliding robots (development files)
  The glidetrack C++17 library (static), its headers, the CMake package

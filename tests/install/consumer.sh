@@ -6,7 +6,10 @@
 #      cxx_std_17 requirement must raise it (a static_assert on __cplusplus checks), and the
 #      program must print what the build tree's copy prints;
 #   2. pkg-config: g++ $(pkg-config --cflags --libs glidetrack), with no -std of its own.
-# It also checks the version rule: 0.1 and 0.1.0 are accepted, 0.0 and 0.2 refused.
+# It also checks the version rule: 0.1 and 0.1.0 are accepted, 0.0 and 0.2 refused; and that
+# Boost, which the library uses only inside, is none of the consumer's business: the consumer
+# is configured with find_package(Boost) disabled, the exported target names Boost in none of
+# its INTERFACE properties, and the installed headers include no Boost header.
 #
 #   bash tests/install/consumer.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
@@ -29,6 +32,13 @@ if(NOT WANT)
   set(WANT 0.1)
 endif()
 find_package(glidetrack ${WANT} REQUIRED)
+foreach(property INTERFACE_LINK_LIBRARIES INTERFACE_INCLUDE_DIRECTORIES INTERFACE_COMPILE_DEFINITIONS
+                 INTERFACE_COMPILE_OPTIONS INTERFACE_LINK_OPTIONS)
+  get_target_property(value glidetrack::glidetrack ${property})
+  if(value MATCHES "[Bb]oost")
+    message(FATAL_ERROR "glidetrack::glidetrack names Boost in ${property}: ${value}")
+  endif()
+endforeach()
 if(DEFINED ONLY_FIND)
   return()
 endif()
@@ -39,7 +49,7 @@ CMAKE
 configure() {  # configure BUILD_SUBDIR EXTRA_ARGS...
   local dir="$1"; shift
   cmake -S "$work/consumer" -B "$work/$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_PREFIX_PATH="$work/prefix" "$@" >"$work/$dir.log" 2>&1
+    -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON "$@" >"$work/$dir.log" 2>&1
 }
 for want in 0.1 0.1.0; do
   configure "find_$want" -DWANT="$want" -DONLY_FIND=1 || { cat "$work/find_$want.log"; fail "find_package(glidetrack $want) failed"; }
@@ -60,12 +70,19 @@ if grep -q -- "-std=\(gnu\|c\)++14" "$work/cmake_compile.log"; then cat "$work/c
 cmp "$work/cmake_run.txt" "$work/tree_run.txt" || fail "the installed library gives another result than the build tree"
 echo "ok: CMake consumer asked for gnu++14 and was built as C++17: $(head -1 "$work/cmake_run.txt")"
 
-export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"
+PKG_CONFIG_PATH="$(dirname "$pc")"
+export PKG_CONFIG_PATH
 [ "$(pkg-config --modversion glidetrack)" = "$(sed -n 's/^#define GLIDETRACK_VERSION_STRING "\(.*\)"/\1/p' "$work/prefix/include/glidetrack/version.h")" ] \
   || fail "pkg-config and version.h disagree on the version"
 # shellcheck disable=SC2046
 g++ -O2 "$work/consumer/main.cpp" -o "$work/pkg_consumer" $(pkg-config --cflags --libs glidetrack) \
   || fail "the pkg-config consumer does not build"
+# Every header of the install, included by a program: none pulls in a Boost header.
+(cd "$work/prefix/include" && find glidetrack -name '*.h' | sort | sed 's/.*/#include "&"/') >"$work/all_headers.cpp"
+# shellcheck disable=SC2046
+g++ -M "$work/all_headers.cpp" $(pkg-config --cflags glidetrack) >"$work/all_headers.d" || fail "the installed headers do not compile"
+if grep -q "/boost/" "$work/all_headers.d"; then fail "an installed header includes Boost: $(grep -o '[^ ]*/boost/[^ ]*' "$work/all_headers.d" | head -3)"; fi
+echo "ok: the $(grep -c . <(find "$work/prefix/include/glidetrack" -name '*.h')) installed headers include no Boost header"
 "$work/pkg_consumer" >"$work/pkg_run.txt" || fail "the pkg-config consumer's checks failed"
 cmp "$work/pkg_run.txt" "$work/tree_run.txt" || fail "the pkg-config consumer gives another result"
 echo "ok: pkg-config consumer: $(head -1 "$work/pkg_run.txt")"
