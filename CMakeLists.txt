@@ -113,6 +113,14 @@ foreach(data config scripts)
 endforeach()
 
 include(GNUInstallDirs)
+# On a multiarch system (Debian and its derivatives) the library, its CMake package and its
+# pkg-config file go to lib/<triplet>, under any prefix: pkg-config and find_package search it
+# under /usr and /usr/local alike, and it is where a Debian -dev package has them (also for
+# cross builds). GNUInstallDirs itself picks it only for the prefix /usr.
+option(GLIDETRACK_MULTIARCH_LIBDIR "Install the library to lib/<multiarch triplet> where the system has one" ON)
+if(GLIDETRACK_MULTIARCH_LIBDIR AND CMAKE_INSTALL_LIBDIR STREQUAL "lib" AND CMAKE_LIBRARY_ARCHITECTURE)
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE})
+endif()
 include(cmake/packaging.cmake)
 
 if(GLIDETRACK_BUILD_TESTS)
@@ -264,6 +272,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glidetrack COMPONENT development)
 # pkg-config, relative to where the .pc file lies, so the install can move.
+file(RELATIVE_PATH GLIDETRACK_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(cmake/glidetrack.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glidetrack.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glidetrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig
   COMPONENT development)

@@ -58,8 +58,9 @@ for f in ./usr/bin/glidetrack ./usr/share/glidetrack/config/studies/paper_simula
          ./usr/share/doc/glidetrack/LICENSE ./usr/share/doc/glidetrack/docs/robot.md; do
   grep -qxF "$f" "$work/runtime.list" || fail "$deb has no $f"
 done
-for f in ./usr/include/glidetrack/version.h ./usr/include/glidetrack/io/json.h ./usr/lib/libglidetrack.a \
-         ./usr/lib/cmake/glidetrack/glidetrackConfig.cmake ./usr/lib/pkgconfig/glidetrack.pc; do
+# The library in Debian's multiarch folder, /usr/lib/<triplet>.
+for f in ./usr/include/glidetrack/version.h ./usr/include/glidetrack/io/json.h ./usr/lib/$triplet/libglidetrack.a \
+         ./usr/lib/$triplet/cmake/glidetrack/glidetrackConfig.cmake ./usr/lib/$triplet/pkgconfig/glidetrack.pc; do
   grep -qxF "$f" "$work/dev.list" || fail "$dev has no $f"
 done
 if grep -q "^./usr/include/" "$work/runtime.list"; then fail "$deb holds headers"; fi

@@ -59,6 +59,13 @@ for want in 0.0 0.2 1.0; do
   grep -q "not compatible\|version" "$work/find_$want.log" || { cat "$work/find_$want.log"; fail "no version message for $want"; }
 done
 echo "ok: find_package accepts 0.1 and 0.1.0, refuses 0.0, 0.2 and 1.0"
+# lib, or lib/<multiarch triplet> (CMakeLists.txt, GLIDETRACK_MULTIARCH_LIBDIR).
+pc="$(find "$work/prefix/lib" -name glidetrack.pc)"
+cmakedir="$(dirname "$(find "$work/prefix/lib" -name glidetrackConfig.cmake)")"
+[ -f "$pc" ] && [ -d "$cmakedir" ] || fail "the install has no glidetrack.pc or glidetrackConfig.cmake under lib/"
+if grep -il boost "$cmakedir/"*.cmake "$pc"; then
+  fail "the installed CMake package or pkg-config file names Boost"
+fi
 
 configure cmake_build || { cat "$work/cmake_build.log"; fail "configure of the consumer failed"; }
 cmake --build "$work/cmake_build" -- -v >"$work/cmake_compile.log" 2>&1 || { cat "$work/cmake_compile.log"; fail "the consumer does not build"; }
@@ -68,7 +75,7 @@ if grep -q -- "-std=\(gnu\|c\)++14" "$work/cmake_compile.log"; then cat "$work/c
 "$work/cmake_build/consumer" >"$work/cmake_run.txt" || { cat "$work/cmake_run.txt"; fail "the CMake consumer's checks failed"; }
 "$build/example_track_linear_glide" >"$work/tree_run.txt"
 cmp "$work/cmake_run.txt" "$work/tree_run.txt" || fail "the installed library gives another result than the build tree"
-echo "ok: CMake consumer asked for gnu++14 and was built as C++17: $(head -1 "$work/cmake_run.txt")"
+echo "ok: CMake consumer asked for gnu++14 and was built as C++17, without Boost: $(head -1 "$work/cmake_run.txt")"
 
 PKG_CONFIG_PATH="$(dirname "$pc")"
 export PKG_CONFIG_PATH

@@ -25,9 +25,12 @@ gt="$prefix/bin/glidetrack"
 [ -x "$gt" ] || fail "no $gt"
 for f in share/glidetrack/config/studies/paper_simulation.yaml share/glidetrack/scripts/plot_study.py \
          share/doc/glidetrack/README.md share/doc/glidetrack/docs/robot.md share/doc/glidetrack/LICENSE \
-         share/doc/glidetrack/CITATION.cff lib/pkgconfig/glidetrack.pc include/glidetrack/version.h \
-         lib/cmake/glidetrack/glidetrackConfig.cmake; do
+         share/doc/glidetrack/CITATION.cff include/glidetrack/version.h; do
   [ -f "$prefix/$f" ] || fail "the install has no $f"
+done
+# The library's files under lib, or lib/<multiarch triplet> (CMakeLists.txt).
+for f in pkgconfig/glidetrack.pc cmake/glidetrack/glidetrackConfig.cmake libglidetrack.a; do
+  ls "$prefix"/lib/$f "$prefix"/lib/*/$f >/dev/null 2>&1 || fail "the install has no lib/$f or lib/*/$f"
 done
 # No path of the build machine is compiled into the executable.
 for p in "$src" "$build"; do
