@@ -34,6 +34,16 @@ if(GLIDETRACK_SANITIZE)
   add_link_options(${GLIDETRACK_SANITIZER_FLAGS})
 endif()
 
+# The hardening of Debian's build flags (dpkg-buildflags), for every build that is not
+# sanitized: fortified libc calls where the code is optimised (-U first, for compilers that
+# predefine it), and relocations made read-only at load (-z relro -z now).
+option(GLIDETRACK_HARDENING "Build with _FORTIFY_SOURCE=2 and the linker's -z relro -z now" ON)
+if(GLIDETRACK_HARDENING AND NOT GLIDETRACK_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_compile_options($<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-U_FORTIFY_SOURCE>
+                      $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-D_FORTIFY_SOURCE=2>)
+  add_link_options(LINKER:-z,relro LINKER:-z,now)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
