@@ -133,6 +133,29 @@ if(GLIDETRACK_MULTIARCH_LIBDIR AND CMAKE_INSTALL_LIBDIR STREQUAL "lib" AND CMAKE
 endif()
 include(cmake/packaging.cmake)
 
+# The manual pages, glidetrack(1) and glidetrack-<command>(1), made by help2man from the
+# command's --help (cmake/man_pages.cmake), where help2man is found and the command can run
+# here (natively, or under the cross build's emulator).
+find_program(GLIDETRACK_HELP2MAN help2man)
+find_program(GLIDETRACK_GZIP gzip)
+if(GLIDETRACK_HELP2MAN AND GLIDETRACK_GZIP AND (NOT CMAKE_CROSSCOMPILING OR CMAKE_CROSSCOMPILING_EMULATOR))
+  set(GLIDETRACK_MAN_DIR ${PROJECT_BINARY_DIR}/man/man1)
+  file(MAKE_DIRECTORY ${GLIDETRACK_MAN_DIR})
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/commands.txt
+    COMMAND ${CMAKE_COMMAND} -DGLIDETRACK=$<TARGET_FILE:glidetrack_cli> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+            -DHELP2MAN=${GLIDETRACK_HELP2MAN} -DGZIP=${GLIDETRACK_GZIP} -DVERSION=${PROJECT_VERSION}
+            -DINCLUDE=${PROJECT_SOURCE_DIR}/cmake/glidetrack.h2m -DOUT_DIR=${GLIDETRACK_MAN_DIR}
+            -DSTAMP=${PROJECT_BINARY_DIR}/man/commands.txt -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
+    DEPENDS glidetrack_cli ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake ${PROJECT_SOURCE_DIR}/cmake/glidetrack.h2m
+    COMMENT "Writing the manual pages (help2man)"
+    VERBATIM)
+  add_custom_target(glidetrack_man_pages ALL DEPENDS ${PROJECT_BINARY_DIR}/man/commands.txt)
+  install(DIRECTORY ${GLIDETRACK_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime
+    FILES_MATCHING PATTERN "*.1.gz")
+else()
+  message(STATUS "No manual pages: help2man or gzip not found, or the command cannot run here")
+endif()
+
 if(GLIDETRACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -208,7 +231,12 @@ if(GLIDETRACK_BUILD_TESTS)
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties(install.RelocatedPrefixRunsEveryCommand PROPERTIES TIMEOUT 900)
-    # The Debian packages: contents, dependencies, and the paper study in a clean root.
+    # The bash completion offers every command of --help and every option of each command.
+    add_test(NAME install.BashCompletionOffersEveryCommandAndOption
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/completion.sh $<TARGET_FILE:glidetrack_cli>
+              ${PROJECT_SOURCE_DIR}/share/bash-completion/glidetrack)
+    set_tests_properties(install.BashCompletionOffersEveryCommandAndOption PROPERTIES TIMEOUT 300)
+    # The Debian packages: contents, lintian, dependencies, and the paper study in a clean root.
     add_test(NAME package.DebRunsThePaperStudyInACleanRoot
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_deb.sh ${PROJECT_BINARY_DIR} ${GLIDETRACK_DEB_ARCH})
     set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES TIMEOUT 900)
@@ -266,6 +294,9 @@ install(TARGETS glidetrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPO
 install(DIRECTORY config DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack COMPONENT runtime)
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack/scripts COMPONENT runtime
   FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+# bash completion of the commands and their options, read from the command's --help.
+install(FILES share/bash-completion/glidetrack DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  COMPONENT runtime)
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime FILES_MATCHING PATTERN "*.md")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY include/glidetrack ${GLIDETRACK_GENERATED_DIR}/include/glidetrack

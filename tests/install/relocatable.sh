@@ -25,7 +25,8 @@ gt="$prefix/bin/glidetrack"
 [ -x "$gt" ] || fail "no $gt"
 for f in share/glidetrack/config/studies/paper_simulation.yaml share/glidetrack/scripts/plot_study.py \
          share/doc/glidetrack/README.md share/doc/glidetrack/docs/robot.md share/doc/glidetrack/LICENSE \
-         share/doc/glidetrack/CITATION.cff include/glidetrack/version.h; do
+         share/doc/glidetrack/CITATION.cff include/glidetrack/version.h \
+         share/bash-completion/completions/glidetrack; do
   [ -f "$prefix/$f" ] || fail "the install has no $f"
 done
 # The library's files under lib, or lib/<multiarch triplet> (CMakeLists.txt).
