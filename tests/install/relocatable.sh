@@ -31,7 +31,11 @@ for f in share/glidetrack/config/studies/paper_simulation.yaml share/glidetrack/
 done
 # The library's files under lib, or lib/<multiarch triplet> (CMakeLists.txt).
 for f in pkgconfig/glidetrack.pc cmake/glidetrack/glidetrackConfig.cmake libglidetrack.a; do
-  ls "$prefix"/lib/$f "$prefix"/lib/*/$f >/dev/null 2>&1 || fail "the install has no lib/$f or lib/*/$f"
+  found=""
+  for candidate in "$prefix"/lib/$f "$prefix"/lib/*/$f; do
+    if [ -f "$candidate" ]; then found="$candidate"; fi
+  done
+  [ -n "$found" ] || fail "the install has no lib/$f or lib/*/$f"
 done
 # No path of the build machine is compiled into the executable.
 for p in "$src" "$build"; do
