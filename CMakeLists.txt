@@ -240,9 +240,16 @@ if(GLIDETRACK_BUILD_TESTS)
     add_test(NAME package.DebRunsThePaperStudyInACleanRoot
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_deb.sh ${PROJECT_BINARY_DIR} ${GLIDETRACK_DEB_ARCH})
     set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES TIMEOUT 900)
+    # What this build makes must be in the packages: python3-glidetrack, the manual pages.
+    set(deb_expect "")
     if(GLIDETRACK_BUILD_PYTHON AND NOT GLIDETRACK_SANITIZE)
-      # This build makes python3-glidetrack too: its absence is a failure.
-      set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES ENVIRONMENT GLIDETRACK_EXPECT_PYTHON_DEB=1)
+      list(APPEND deb_expect GLIDETRACK_EXPECT_PYTHON_DEB=1)
+    endif()
+    if(GLIDETRACK_MAN_DIR)
+      list(APPEND deb_expect GLIDETRACK_EXPECT_MAN_PAGES=1)
+    endif()
+    if(deb_expect)
+      set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES ENVIRONMENT "${deb_expect}")
     endif()
     if(GLIDETRACK_BUILD_EXAMPLES)
       # Another project builds the README's example against the install (CMake and pkg-config).
@@ -292,12 +299,14 @@ install(TARGETS glidetrack EXPORT glidetrackTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(TARGETS glidetrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(DIRECTORY config DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack COMPONENT runtime)
+# The figure scripts and trial_stats.py; not nagle_robot_server.py, a stand-in robot server for
+# a measurement in docs/robot.md that is run from the sources.
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack/scripts COMPONENT runtime
-  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE PATTERN "nagle_robot_server.py" EXCLUDE)
 # bash completion of the commands and their options, read from the command's --help.
 install(FILES share/bash-completion/glidetrack DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
   COMPONENT runtime)
-install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY include/glidetrack ${GLIDETRACK_GENERATED_DIR}/include/glidetrack
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)

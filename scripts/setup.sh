@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian 12 packages glidetrack needs (skips those already installed). The npm
 # packages (the live page's chart library, the Node.js tests' clients) are installed by the
-# build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test.
+# build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test;
+# help2man writes the manual pages and lintian checks the Debian packages (tests/install/check_deb.sh).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -10,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev
   clang libclang-rt-14-dev
+  lintian help2man
   chromium
 )
 # Node and npm for the live page's chart library and the Node.js tests (tests/mcap, tests/telemetry):

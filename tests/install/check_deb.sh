@@ -7,10 +7,15 @@
 # DIR holds glidetrack_<v>_<arch>.deb and glidetrack-dev_<v>_<arch>.deb, or is a build
 # folder (with CPackConfig.cmake), whose packages are then made first with cpack.
 #  1. Control fields and contents: the runtime package has the CLI, the configs, the
-#     scripts and the docs and no headers; the -dev package the library, headers, CMake
-#     package and pkg-config file, and depends on the runtime package of its version; the
-#     python3-glidetrack package (required with GLIDETRACK_EXPECT_PYTHON_DEB=1) the module,
-#     which imports from the unpacked packages and runs the paper study (amd64).
+#     scripts, the docs, the bash completion and (required with GLIDETRACK_EXPECT_MAN_PAGES=1)
+#     a manual page for the command and each of its commands, and no headers; the -dev
+#     package the library, headers, CMake package and pkg-config file, and depends on the
+#     runtime package of its version; the python3-glidetrack package (required with
+#     GLIDETRACK_EXPECT_PYTHON_DEB=1) the module in /usr/lib/python3/dist-packages, which
+#     imports from the unpacked packages and runs the paper study (amd64). Each package has
+#     its maintainer's address, a DEP-5 copyright file (with uPlot's licence where the
+#     library embeds it) and a changelog.gz, and no file of the tests.
+#     lintian (where installed) reports no error and no warning on any of them.
 #  2. Dependencies: every shared library the executable needs (readelf NEEDED) is found in
 #     the root built from the packages the runtime package depends on (and their own
 #     dependencies, as installed on this machine) - and nowhere else. For amd64 the declared
@@ -47,17 +52,73 @@ dev="${devs[0]}"
 # 1. Control fields and contents.
 version="$(dpkg-deb -f "$deb" Version)"
 [ "$(dpkg-deb -f "$deb" Package)" = glidetrack ] || fail "$deb: Package is not glidetrack"
+pys=("$dir"/python3-glidetrack_*_"$arch".deb)
+all_debs=("$deb" "$dev" "${pys[@]}")
+for d in "${all_debs[@]}"; do
+  p="$(dpkg-deb -f "$d" Package)"
+  dpkg-deb -f "$d" Maintainer | grep -q '<[^ @]*@[^ @]*>$' || fail "$d: the Maintainer has no e-mail address"
+  [ "$(dpkg-deb -f "$d" Description | sed -n '2,$p' | wc -l)" -ge 5 ] || fail "$d: the long Description is too short"
+  dpkg-deb -c "$d" | awk '{print $NF}' >"$work/$p.list"
+  for f in "./usr/share/doc/$p/copyright" "./usr/share/doc/$p/changelog.gz"; do
+    grep -qxF "$f" "$work/$p.list" || fail "$d has no $f"
+  done
+  if grep -E '(^|/)tests?/|nagle_robot_server' "$work/$p.list"; then fail "$d holds files of the tests (above)"; fi
+  mkdir -p "$work/unpacked/$p"
+  dpkg-deb -x "$d" "$work/unpacked/$p"
+  copyright="$work/unpacked/$p/usr/share/doc/$p/copyright"
+  head -1 "$copyright" | grep -qxF "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" \
+    || fail "$d: the copyright file is not in the DEP-5 format"
+  grep -qx "License: BSD-3-Clause" "$copyright" || fail "$d: the copyright file has no BSD-3-Clause licence"
+  gzip -dc "$work/unpacked/$p/usr/share/doc/$p/changelog.gz" | head -1 | grep -q "^$p ($(dpkg-deb -f "$d" Version))" \
+    || fail "$d: changelog.gz does not start with $p ($(dpkg-deb -f "$d" Version))"
+done
+# uPlot, in a package whose binary embeds it (the live page, when the npm packages were
+# installed), is named with its licence, and only there.
+for d in "${all_debs[@]}"; do
+  p="$(dpkg-deb -f "$d" Package)"
+  if grep -rlq "leeoniya/uPlot" "$work/unpacked/$p/usr/bin" "$work/unpacked/$p/usr/lib" 2>/dev/null; then
+    grep -qx "License: Expat" "$work/unpacked/$p/usr/share/doc/$p/copyright" || fail "$d embeds uPlot; its copyright file lacks uPlot's licence"
+    echo "ok: $p embeds uPlot, and its copyright file has uPlot's licence"
+  elif grep -q "uplot" "$work/unpacked/$p/usr/share/doc/$p/copyright"; then
+    fail "$d does not embed uPlot, yet its copyright file names it"
+  fi
+done
+echo "ok: ${#all_debs[@]} packages with a maintainer's address, a DEP-5 copyright file and a changelog, and no file of the tests"
+if command -v lintian >/dev/null; then
+  # Errors and warnings fail; the info and pedantic tags are shown, with the overrides the
+  # packages ship (usr/share/lintian/overrides) and their reasons.
+  rc=0
+  lintian --display-info --pedantic --show-overrides --tag-display-limit 0 "${all_debs[@]}" >"$work/lintian.txt" 2>&1 || rc=$?
+  grep -v '^running with root privileges' "$work/lintian.txt" || true
+  [ "$rc" -le 1 ] || fail "lintian did not run (exit $rc)"
+  if grep -q '^[EW]: ' "$work/lintian.txt"; then fail "lintian reports errors or warnings (above)"; fi
+  echo "ok: lintian $(lintian --version | awk '{print $2}'): no errors and no warnings on ${#all_debs[@]} packages"
+else
+  echo "note: lintian is not installed, the packages are not checked with it (scripts/setup.sh installs it)"
+fi
 [ "$(dpkg-deb -f "$deb" Architecture)" = "$arch" ] || fail "$deb: Architecture is not $arch"
 [ "$(dpkg-deb -f "$dev" Architecture)" = "$arch" ] || fail "$dev: Architecture is not $arch"
 depends="$(dpkg-deb -f "$deb" Depends)"
 dpkg-deb -f "$dev" Depends | grep -qF "glidetrack (= $version)" || fail "$dev does not depend on glidetrack (= $version)"
-dpkg-deb -c "$deb" | awk '{print $NF}' >"$work/runtime.list"
-dpkg-deb -c "$dev" | awk '{print $NF}' >"$work/dev.list"
+cp "$work/glidetrack.list" "$work/runtime.list"
+cp "$work/glidetrack-dev.list" "$work/dev.list"
 for f in ./usr/bin/glidetrack ./usr/share/glidetrack/config/studies/paper_simulation.yaml \
          ./usr/share/glidetrack/config/robot/run_eq21.yaml ./usr/share/glidetrack/scripts/plot_study.py ./usr/share/glidetrack/scripts/plot.py \
-         ./usr/share/doc/glidetrack/LICENSE ./usr/share/doc/glidetrack/docs/robot.md; do
+         ./usr/share/doc/glidetrack/docs/robot.md ./usr/share/bash-completion/completions/glidetrack; do
   grep -qxF "$f" "$work/runtime.list" || fail "$deb has no $f"
 done
+# A manual page for the command and one for each of its commands (the packaged executable's
+# --help, on this machine or under qemu).
+if grep -q '^./usr/share/man/man1/' "$work/runtime.list" || [ "${GLIDETRACK_EXPECT_MAN_PAGES:-0}" = 1 ]; then
+  if [ "$arch" = amd64 ]; then help_of() { "$work/unpacked/glidetrack/usr/bin/glidetrack" --help; }
+  else help_of() { "$(command -v qemu-aarch64 || command -v qemu-aarch64-static)" -L / "$work/unpacked/glidetrack/usr/bin/glidetrack" --help; }; fi
+  pages=(glidetrack $(help_of | awk '$0 == "Subcommands:" { on = 1; next } on && $0 == "" { exit } on && /^  [a-z]/ { print "glidetrack-" $1 }'))
+  [ ${#pages[@]} -gt 10 ] || fail "the packaged glidetrack --help lists no commands"
+  for page in "${pages[@]}"; do
+    grep -qxF "./usr/share/man/man1/$page.1.gz" "$work/runtime.list" || fail "$deb has no manual page $page.1.gz"
+  done
+  echo "ok: $deb has the manual pages ${pages[*]}"
+fi
 # The library in Debian's multiarch folder, /usr/lib/<triplet>.
 for f in ./usr/include/glidetrack/version.h ./usr/include/glidetrack/io/json.h ./usr/lib/$triplet/libglidetrack.a \
          ./usr/lib/$triplet/cmake/glidetrack/glidetrackConfig.cmake ./usr/lib/$triplet/pkgconfig/glidetrack.pc; do
@@ -65,15 +126,15 @@ for f in ./usr/include/glidetrack/version.h ./usr/include/glidetrack/io/json.h .
 done
 if grep -q "^./usr/include/" "$work/runtime.list"; then fail "$deb holds headers"; fi
 echo "ok: glidetrack $version ($arch): $(grep -c . "$work/runtime.list") runtime and $(grep -c . "$work/dev.list") development entries; Depends: $depends"
-pys=("$dir"/python3-glidetrack_*_"$arch".deb)
 if [ ${#pys[@]} = 1 ]; then
   # The Python module: its files, its dependency on the runtime package, and its import from
   # the unpacked package (with this machine's python3 and numpy, the data of the runtime package).
   py="${pys[0]}"
   dpkg-deb -f "$py" Depends | grep -qF "glidetrack (= $version)" || fail "$py does not depend on glidetrack (= $version)"
   dpkg-deb -c "$py" | awk '{print $NF}' >"$work/python.list"
-  pydir="$(grep -o '^./usr/lib/python3[.0-9]*/dist-packages/glidetrack/$' "$work/python.list" || true)"
-  [ -n "$pydir" ] || fail "$py has no usr/lib/python3.X/dist-packages/glidetrack/"
+  pydir=./usr/lib/python3/dist-packages/glidetrack/
+  grep -qxF "$pydir" "$work/python.list" || fail "$py has no $pydir"
+  if grep '^./usr/lib/python3\.' "$work/python.list"; then fail "$py has files in a versioned lib/python3.X (above)"; fi
   grep -q "^${pydir}_glidetrack\..*\.so$" "$work/python.list" || fail "$py has no extension module"
   grep -qxF "${pydir}__init__.py" "$work/python.list" || fail "$py has no __init__.py"
   if [ "$arch" = amd64 ]; then
