@@ -34,6 +34,16 @@ if(GLIDETRACK_SANITIZE)
   add_link_options(${GLIDETRACK_SANITIZER_FLAGS})
 endif()
 
+# The hardening of Debian's build flags (dpkg-buildflags), for every build that is not
+# sanitized: fortified libc calls where the code is optimised (-U first, for compilers that
+# predefine it), and relocations made read-only at load (-z relro -z now).
+option(GLIDETRACK_HARDENING "Build with _FORTIFY_SOURCE=2 and the linker's -z relro -z now" ON)
+if(GLIDETRACK_HARDENING AND NOT GLIDETRACK_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_compile_options($<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-U_FORTIFY_SOURCE>
+                      $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-D_FORTIFY_SOURCE=2>)
+  add_link_options(LINKER:-z,relro LINKER:-z,now)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -90,8 +100,10 @@ add_custom_command(OUTPUT ${telemetry_page_inc}
   COMMENT "Embedding the telemetry page"
   VERBATIM)
 target_sources(glidetrack PRIVATE ${telemetry_page_inc})
+# Boost (Odeint, Asio, Beast) is header-only and used in src/ only, never in include/: it is
+# left out of the installed package's interface, so find_package(glidetrack) does not need it.
 target_link_libraries(glidetrack PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp Boost::headers Threads::Threads)
+  PRIVATE yaml-cpp $<BUILD_INTERFACE:Boost::headers> Threads::Threads)
 # The headers need C++17; a consumer building with an older standard is raised to it.
 target_compile_features(glidetrack PUBLIC cxx_std_17)
 target_compile_options(glidetrack PRIVATE ${GLIDETRACK_WARNINGS})
@@ -100,7 +112,7 @@ set_target_properties(glidetrack PROPERTIES POSITION_INDEPENDENT_CODE ON)
 file(GLOB_RECURSE GLIDETRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(glidetrack_cli ${GLIDETRACK_APP_SOURCES})
 set_target_properties(glidetrack_cli PROPERTIES OUTPUT_NAME glidetrack)
-target_link_libraries(glidetrack_cli PRIVATE glidetrack::glidetrack CLI11::CLI11 yaml-cpp Threads::Threads)
+target_link_libraries(glidetrack_cli PRIVATE glidetrack::glidetrack CLI11::CLI11 yaml-cpp Boost::headers Threads::Threads)
 target_compile_options(glidetrack_cli PRIVATE ${GLIDETRACK_WARNINGS})
 # The CLI finds config/ and scripts/ relative to its executable (src/app/data_dir.h): in an
 # install under <prefix>/share/glidetrack, in the build tree under share/glidetrack, which
@@ -111,7 +123,38 @@ foreach(data config scripts)
 endforeach()
 
 include(GNUInstallDirs)
+# On a multiarch system (Debian and its derivatives) the library, its CMake package and its
+# pkg-config file go to lib/<triplet>, under any prefix: pkg-config and find_package search it
+# under /usr and /usr/local alike, and it is where a Debian -dev package has them (also for
+# cross builds). GNUInstallDirs itself picks it only for the prefix /usr.
+option(GLIDETRACK_MULTIARCH_LIBDIR "Install the library to lib/<multiarch triplet> where the system has one" ON)
+if(GLIDETRACK_MULTIARCH_LIBDIR AND CMAKE_INSTALL_LIBDIR STREQUAL "lib" AND CMAKE_LIBRARY_ARCHITECTURE)
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE})
+endif()
 include(cmake/packaging.cmake)
+
+# The manual pages, glidetrack(1) and glidetrack-<command>(1), made by help2man from the
+# command's --help (cmake/man_pages.cmake), where help2man is found and the command can run
+# here (natively, or under the cross build's emulator).
+find_program(GLIDETRACK_HELP2MAN help2man)
+find_program(GLIDETRACK_GZIP gzip)
+if(GLIDETRACK_HELP2MAN AND GLIDETRACK_GZIP AND (NOT CMAKE_CROSSCOMPILING OR CMAKE_CROSSCOMPILING_EMULATOR))
+  set(GLIDETRACK_MAN_DIR ${PROJECT_BINARY_DIR}/man/man1)
+  file(MAKE_DIRECTORY ${GLIDETRACK_MAN_DIR})
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/commands.txt
+    COMMAND ${CMAKE_COMMAND} -DGLIDETRACK=$<TARGET_FILE:glidetrack_cli> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+            -DHELP2MAN=${GLIDETRACK_HELP2MAN} -DGZIP=${GLIDETRACK_GZIP} -DVERSION=${PROJECT_VERSION}
+            -DINCLUDE=${PROJECT_SOURCE_DIR}/cmake/glidetrack.h2m -DOUT_DIR=${GLIDETRACK_MAN_DIR}
+            -DSTAMP=${PROJECT_BINARY_DIR}/man/commands.txt -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
+    DEPENDS glidetrack_cli ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake ${PROJECT_SOURCE_DIR}/cmake/glidetrack.h2m
+    COMMENT "Writing the manual pages (help2man)"
+    VERBATIM)
+  add_custom_target(glidetrack_man_pages ALL DEPENDS ${PROJECT_BINARY_DIR}/man/commands.txt)
+  install(DIRECTORY ${GLIDETRACK_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime
+    FILES_MATCHING PATTERN "*.1.gz")
+else()
+  message(STATUS "No manual pages: help2man or gzip not found, or the command cannot run here")
+endif()
 
 if(GLIDETRACK_BUILD_TESTS)
   enable_testing()
@@ -126,7 +169,7 @@ if(GLIDETRACK_BUILD_TESTS)
       if(area_sources)
         add_executable(test_${area} ${area_sources})
         target_include_directories(test_${area} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-        target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp GTest::gtest GTest::gtest_main Threads::Threads)
+        target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp Boost::headers GTest::gtest GTest::gtest_main Threads::Threads)
         target_compile_options(test_${area} PRIVATE ${GLIDETRACK_WARNINGS})
         target_compile_definitions(test_${area} PRIVATE
           GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -200,13 +243,25 @@ if(GLIDETRACK_BUILD_TESTS)
     add_test(NAME install.RelocatedPrefixRunsEveryCommand
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/relocatable.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
     set_tests_properties(install.RelocatedPrefixRunsEveryCommand PROPERTIES TIMEOUT 900)
-    # The Debian packages: contents, dependencies, and the paper study in a clean root.
+    # The bash completion offers every command of --help and every option of each command.
+    add_test(NAME install.BashCompletionOffersEveryCommandAndOption
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/completion.sh $<TARGET_FILE:glidetrack_cli>
+              ${PROJECT_SOURCE_DIR}/share/bash-completion/glidetrack)
+    set_tests_properties(install.BashCompletionOffersEveryCommandAndOption PROPERTIES TIMEOUT 300)
+    # The Debian packages: contents, lintian, dependencies, and the paper study in a clean root.
     add_test(NAME package.DebRunsThePaperStudyInACleanRoot
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_deb.sh ${PROJECT_BINARY_DIR} ${GLIDETRACK_DEB_ARCH})
     set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES TIMEOUT 900)
+    # What this build makes must be in the packages: python3-glidetrack, the manual pages.
+    set(deb_expect "")
     if(GLIDETRACK_BUILD_PYTHON AND NOT GLIDETRACK_SANITIZE)
-      # This build makes python3-glidetrack too: its absence is a failure.
-      set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES ENVIRONMENT GLIDETRACK_EXPECT_PYTHON_DEB=1)
+      list(APPEND deb_expect GLIDETRACK_EXPECT_PYTHON_DEB=1)
+    endif()
+    if(GLIDETRACK_MAN_DIR)
+      list(APPEND deb_expect GLIDETRACK_EXPECT_MAN_PAGES=1)
+    endif()
+    if(deb_expect)
+      set_tests_properties(package.DebRunsThePaperStudyInACleanRoot PROPERTIES ENVIRONMENT "${deb_expect}")
     endif()
     if(GLIDETRACK_BUILD_EXAMPLES)
       # Another project builds the README's example against the install (CMake and pkg-config).
@@ -256,9 +311,14 @@ install(TARGETS glidetrack EXPORT glidetrackTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(TARGETS glidetrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(DIRECTORY config DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack COMPONENT runtime)
+# The figure scripts and trial_stats.py; not nagle_robot_server.py, a stand-in robot server for
+# a measurement in docs/robot.md that is run from the sources.
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glidetrack/scripts COMPONENT runtime
-  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
-install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime FILES_MATCHING PATTERN "*.md")
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE PATTERN "nagle_robot_server.py" EXCLUDE)
+# bash completion of the commands and their options, read from the command's --help.
+install(FILES share/bash-completion/glidetrack DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  COMPONENT runtime)
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY include/glidetrack ${GLIDETRACK_GENERATED_DIR}/include/glidetrack
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
@@ -274,6 +334,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/glidetrackConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glidetrack COMPONENT development)
 # pkg-config, relative to where the .pc file lies, so the install can move.
+file(RELATIVE_PATH GLIDETRACK_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(cmake/glidetrack.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glidetrack.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glidetrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig
   COMPONENT development)

@@ -3,7 +3,8 @@
 # Installs the Debian 12 packages glidetrack needs (skips those already installed). The npm
 # packages (the live page's chart library, the Node.js tests' clients) are installed by the
 # build into the build tree (cmake/npm_packages.cmake); Chromium is for the live page's test,
-# Slurm and munge for the benchmark's job-array test (tests/slurm).
+# Slurm and munge for the benchmark's job-array test (tests/slurm); help2man writes the manual
+# pages and lintian checks the Debian packages (tests/install/check_deb.sh).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev
   clang libclang-rt-14-dev
+  lintian help2man
   chromium
   slurm-wlm munge
 )
