@@ -68,6 +68,23 @@ target_include_directories(glidetrack PUBLIC
   $<BUILD_INTERFACE:${GLIDETRACK_GENERATED_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(glidetrack PRIVATE ${GLIDETRACK_GENERATED_DIR})
+# A sanitized clang build also builds the fuzzers (fuzz/CMakeLists.txt) on this library, so the
+# library carries libFuzzer's coverage instrumentation there; the sanitizer runtime answers
+# the coverage hooks in every other executable. One instrumented build of the library serves
+# both the sanitized tests and the fuzzers.
+if(GLIDETRACK_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+  check_cxx_source_compiles(
+    "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }"
+    GLIDETRACK_LIBFUZZER_LINKS)
+  unset(CMAKE_REQUIRED_FLAGS)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(GLIDETRACK_LIBFUZZER_LINKS)
+    target_compile_options(glidetrack PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endif()
 # The built-in telemetry page (docs/robot.md, "Live view"): web/ and uPlot from npm
 # (web/package-lock.json, installed into the build tree), embedded in the library at build time.
 include(cmake/npm_packages.cmake)

@@ -6,9 +6,11 @@
 # This file works two ways:
 #
 #  * included from the top-level CMakeLists.txt (add_subdirectory(fuzz)): registers the CTest
-#    tests fuzz.text_protocol and fuzz.config_readers, which build their fuzzer with clang in
-#    <build>/fuzz/<target> and run it for GLIDETRACK_FUZZ_SECONDS (default 60) -- skipped when
-#    clang or libFuzzer is missing;
+#    tests fuzz.text_protocol and fuzz.config_readers, which run their fuzzer for
+#    GLIDETRACK_FUZZ_SECONDS (default 60). In a sanitized clang build (GLIDETRACK_SANITIZE,
+#    scripts/sanitize.sh) the fuzzers are targets of the build, on its instrumented library;
+#    in any other build each test first builds its fuzzer with clang in <build>/fuzz/<target>
+#    (the whole library once more) -- skipped when clang or libFuzzer is missing;
 #  * as its own project (what run_fuzz.sh configures): builds the fuzz targets.
 #
 # libFuzzer comes with clang: Debian packages clang and libclang-rt-14-dev.
@@ -61,8 +63,32 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   return()
 endif()
 
-find_program(GLIDETRACK_CLANGXX NAMES clang++ clang++-14)
 set(GLIDETRACK_FUZZ_SECONDS 60 CACHE STRING "How long ctest runs each fuzzer [s]")
+if(GLIDETRACK_LIBFUZZER_LINKS)
+  # The sanitized clang build (scripts/sanitize.sh): the fuzzers link the library of this build,
+  # which carries the coverage instrumentation and the same sanitizers as the tests
+  # (float-cast-overflow included), and the tests run them as built.
+  foreach(name text_protocol config_readers)
+    add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE glidetrack::glidetrack)
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer -Wall -Wextra -Werror)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  target_compile_definitions(fuzz_config_readers PRIVATE GLIDETRACK_ROOT="${PROJECT_SOURCE_DIR}")
+  add_test(NAME fuzz.text_protocol
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/text_protocol
+                   ${GLIDETRACK_FUZZ_SECONDS} $<TARGET_FILE:fuzz_text_protocol> ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
+  add_test(NAME fuzz.config_readers
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/config_readers
+                   ${GLIDETRACK_FUZZ_SECONDS} $<TARGET_FILE:fuzz_config_readers> ${CMAKE_CURRENT_SOURCE_DIR}/seeds_config)
+  set_tests_properties(fuzz.text_protocol fuzz.config_readers PROPERTIES TIMEOUT 900)
+  return()
+elseif(GLIDETRACK_SANITIZE)
+  message(STATUS "the sanitized build has no libFuzzer (clang with libclang-rt-14-dev): the fuzz tests are not registered")
+  return()
+endif()
+
+find_program(GLIDETRACK_CLANGXX NAMES clang++ clang++-14)
 if(GLIDETRACK_CLANGXX)
   add_test(NAME fuzz.text_protocol
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/text_protocol

@@ -5,10 +5,11 @@
 # installed (scripts/setup.sh installs it) and the default compiler otherwise, then runs the
 # native test suite under it. Any sanitizer report ends the process under test with exit code
 # 70, which no glidetrack command uses, so the test fails, also where it expects a command to
-# exit 1. Left out here: the protocol fuzzers (fuzz.*), which run under the same sanitizers in
-# the normal build; the install and package tests (install.*, package.*), which build a
-# consumer project with the plain compiler or check the Debian packages: what an instrumented
-# build installs is not what ships. The examples are not built. The build is -O2 with line
+# exit 1. With clang and libFuzzer the build also makes the two fuzzers on its instrumented
+# library (fuzz/CMakeLists.txt), and the fuzz tests run them for GLIDETRACK_FUZZ_SECONDS
+# (default 30) each. Left out here: the install and package tests (install.*, package.*),
+# which build a consumer project with the plain compiler or check the Debian packages: what an
+# instrumented build installs is not what ships. The examples are not built. The build is -O2 with line
 # tables only: enough for the reports' stack traces, and a fifth less compile time than full
 # debug information.
 #
@@ -25,7 +26,8 @@ if command -v clang++ >/dev/null 2>&1; then
 fi
 cmake -S . -B "$build" -G Ninja "${compiler_args[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DGLIDETRACK_SANITIZE=ON \
-  -DGLIDETRACK_BUILD_BENCHMARKS=OFF -DGLIDETRACK_BUILD_EXAMPLES=OFF -DGLIDETRACK_BUILD_PYTHON=OFF >/dev/null
+  -DGLIDETRACK_BUILD_BENCHMARKS=OFF -DGLIDETRACK_BUILD_EXAMPLES=OFF -DGLIDETRACK_BUILD_PYTHON=OFF \
+  -DGLIDETRACK_WERROR=ON -DGLIDETRACK_FUZZ_SECONDS="${GLIDETRACK_FUZZ_SECONDS:-30}" >/dev/null
 cmake --build "$build" --parallel "$(nproc)"
 built=$(date +%s)
 echo "sanitize: built after $(( built - start )) s"
@@ -35,7 +37,7 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitco
 # tests are scaled as for emulation.
 export GLIDETRACK_TEST_TIME_SCALE="${GLIDETRACK_TEST_TIME_SCALE:-2}"
 ctest_args=(--test-dir "$build" --output-on-failure --parallel "$(nproc)"
-  -E "^(fuzz|install|package)\\.${SANITIZE_TEST_EXCLUDE:+|$SANITIZE_TEST_EXCLUDE}")
+  -E "^(install|package)\\.${SANITIZE_TEST_EXCLUDE:+|$SANITIZE_TEST_EXCLUDE}")
 if [ -n "${SANITIZE_TEST_FILTER:-}" ]; then
   ctest_args+=(-R "$SANITIZE_TEST_FILTER")
 fi
