@@ -14,6 +14,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "glidetrack/io/json.h"
@@ -31,22 +36,80 @@ void bind_simulation(py::module_& m);
 void bind_estimation(py::module_& m);
 void bind_identification(py::module_& m);
 
+/// "Name(field=value, ...)" of any bound object: every property of its class and bases, in the
+/// order they were bound, by name and repr. A settings struct shows every field this way.
+py::str fields_repr(const py::handle& self);
+
+/// Gives the class the fields_repr() __repr__, unless it has one of its own. Done as the class
+/// is bound, before any function takes an instance as a default, since pybind11 writes the
+/// default's repr into that function's signature when it is bound.
+template <typename Class>
+Class& with_repr(Class& cls) {
+  if (!cls.attr("__dict__").contains("__repr__")) cls.def("__repr__", [](const py::handle& self) { return fields_repr(self); });
+  return cls;
+}
+
 /// Gives a value type __copy__ and __deepcopy__ (a C++ copy), so that copy.deepcopy of a Python
-/// object holding one works (a Python controller's clone()).
+/// object holding one works (a Python controller's clone()), and its fields as its repr.
 template <typename Class>
 Class& copyable(Class& cls) {
   using T = typename Class::type;
   cls.def("__copy__", [](const T& v) { return T(v); });
   cls.def("__deepcopy__", [](const T& v, const py::dict&) { return T(v); }, py::arg("memo"));
-  return cls;
+  return with_repr(cls);
 }
+
+/// For the length of a long call from Python: SIGINT (Ctrl-C) asks the library's loops to stop
+/// (util/interrupt.h), which they check before every control step, from any thread, with the
+/// GIL released or not; the call then raises KeyboardInterrupt (bind_errors translates
+/// Interrupted). Python's own handler is back once the call returns, and a SIGINT that came too
+/// late for the loops to see is handed to it.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+  bool installed_ = false;
+};
+
+/// A long call's optional `progress` callback, called progress(done, total): at most about ten
+/// times a second of wall time, and always at done == total (each run's end). Callable from any
+/// thread (a study's workers), with or without the GIL. None: does nothing.
+class Progress {
+ public:
+  Progress(py::object callback, long total);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  bool active() const { return active_; }
+  long total() const { return total_; }
+  /// `done` of total() are done (throttled unless done == total()).
+  void report(long done);
+  /// One more of total() is done.
+  void step() { report(++done_); }
+  /// Raises what the callback raised, if it did (it is not called again after that).
+  void raise_if_failed();
+
+ private:
+  py::object callback_;
+  std::unique_ptr<py::error_already_set> error_;
+  bool active_;
+  long total_;
+  std::atomic<long> done_{0};
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 namespace detail {
 
 // The docstring of a setting: its meaning, unit, range, key and default.
 inline std::string setting_doc(const ParamRow& row) {
   std::string d = row.meaning;
-  if (!row.unit.empty() && row.unit != "1") d += " [" + row.unit + "]";
+  d += " [" + (row.unit.empty() || row.unit == "1" ? std::string("-") : row.unit) + "]";
   if (row.kind == "block") return d + ". File key `" + row.key + "`, " + row.need + ".";
   d += row.kind == "choice" ? ". One of " + row.range : ". Range " + row.range;
   d += ". File key `" + row.key + "`, " + row.need + ", default " + row.value + ".";
@@ -113,6 +176,7 @@ struct ValueCollector : ParamVisitor<S> {
 template <class Class>
 Class& bind_params(Class& cls) {
   using S = typename Class::type;
+  with_repr(cls);
   const std::vector<ParamRow> rows = param_rows<S>();
   detail::AttributeBinder<Class, S> binder(cls, rows);
   ParamSchema<S>::visit(binder);
@@ -146,6 +210,14 @@ Class& bind_params(Class& cls) {
       "{file key path: value} of every setting.");
   return cls;
 }
+
+/// Adds `note` to the Python exception `e` (BaseException.add_note, Python 3.11), so that the
+/// traceback shows it; older Pythons keep the exception as it is.
+void add_note(py::error_already_set& e, const std::string& note);
+
+/// "in <what> at t = <t> s of simulated time": the note a Python callback's exception gets
+/// when a run called it.
+std::string simulated_time_note(const std::string& what, double t);
 
 /// A config argument: an existing file as given, else a bare name of a shipped config of
 /// `kind` (config/<kind>/<name>.yaml in the data folder, see __init__.py), by the library's

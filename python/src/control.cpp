@@ -32,7 +32,13 @@ class PyController : public Controller {
     py::gil_scoped_acquire gil;
     const py::function f = py::get_override(static_cast<const Controller*>(this), "compute");
     if (!f) throw py::type_error("a glidetrack.Controller subclass must define compute(self, x, ref, t, ctx)");
-    return to_input(f(x.x, ref, t, ctx));
+    try {
+      return to_input(f(x.x, ref, t, ctx));
+    } catch (py::error_already_set& e) {
+      // The exception leaves through the C++ loop as it is; the note says when in the run it came.
+      add_note(e, simulated_time_note(class_name() + ".compute()", t));
+      throw;
+    }
   }
   void reset() override {
     py::gil_scoped_acquire gil;
@@ -41,11 +47,16 @@ class PyController : public Controller {
   std::string name() const override {
     py::gil_scoped_acquire gil;
     if (const py::function f = py::get_override(static_cast<const Controller*>(this), "name")) return f().cast<std::string>();
-    return py::str(py::type::of(py::cast(this, py::return_value_policy::reference)).attr("__name__"));
+    return class_name();
   }
   /// A copy in the same state: copy.deepcopy of the Python object (its attributes deep-copied),
   /// held by C++.
   std::unique_ptr<Controller> clone() const override;
+
+ private:
+  std::string class_name() const {
+    return py::str(py::type::of(py::cast(this, py::return_value_policy::reference)).attr("__name__"));
+  }
 };
 
 // A Python controller owned by C++ (what PyController::clone() returns): it keeps the Python
@@ -115,7 +126,7 @@ void bind_control(py::module_& m) {
   copyable(py::class_<ControlContext>(m, "ControlContext", "What a controller knows of the actuators when it computes.")
       .def(py::init([](const Input& achieved, double period) { return ControlContext{achieved, period}; }),
            py::arg("achieved") = Input{}, py::arg("period") = 0.01)
-      .def_readwrite("achieved", &ControlContext::achieved, "actuator positions now")
+      .def_readwrite("achieved", &ControlContext::achieved, "actuator positions now [kg, m, rad]")
       .def_readwrite("period", &ControlContext::period, "time until the next control update [s]"));
 
   py::class_<Controller, PyController, std::shared_ptr<Controller>>(
@@ -131,7 +142,7 @@ void bind_control(py::module_& m) {
             s.x = x;
             return c.compute(s, ref, t, ctx);
           },
-          py::arg("x"), py::arg("ref"), py::arg("t"), py::arg("ctx") = ControlContext{},
+          py::arg("x"), py::arg("ref"), py::arg("t"), py::arg_v("ctx", ControlContext{}, "ControlContext()"),
           "Commanded inputs for the state estimate x (12) at time t [s].")
       .def("reset", &Controller::reset, "Clears integrators and filters before a new run.")
       .def("name", &Controller::name)
@@ -166,14 +177,16 @@ void bind_control(py::module_& m) {
   py::class_<BacksteppingConfig> backstepping(
       m, "BacksteppingConfig", "The backstepping design: errors.c = pi/9 is the proposed one, 0 the baseline.");
   bind_params(copyable(backstepping.def(py::init<>())
-                           .def_readwrite("name", &BacksteppingConfig::name, "the preset's name")
+                           .def_readwrite("name", &BacksteppingConfig::name, "the preset's name [-]")
                            .def_readwrite("limits", &BacksteppingConfig::limits,
-                                          "the actuator limits the law knows as inputs (the vehicle's)")));
+                                          "the actuator limits the law knows as inputs (the vehicle's) [kg, m, rad]")));
   py::class_<BacksteppingController, Controller, std::shared_ptr<BacksteppingController>>(
       m, "BacksteppingController", "Backstepping controller of Sec. 3.1; keeps its model alive.")
-      .def(py::init<const GliderModel&, BacksteppingConfig>(), py::arg("model"), py::arg("config") = BacksteppingConfig{},
+      .def(py::init<const GliderModel&, BacksteppingConfig>(), py::arg("model"), py::arg_v("config", BacksteppingConfig{}, "BacksteppingConfig()"),
            py::keep_alive<1, 2>())
-      .def_property_readonly("config", &BacksteppingController::config);
+      .def_property_readonly("config", &BacksteppingController::config,
+                             "its settings [-] (a frozen copy: the controller is built from them; make a new one to "
+                             "change them)");
 
   py::class_<PidGains> pid_gains(m, "PidGains", "Gains of one PID loop, in its input's unit per its error's.");
   bind_params(copyable(pid_gains.def(py::init([](double kp, double ki, double kd) {
@@ -183,11 +196,13 @@ void bind_control(py::module_& m) {
   py::class_<PidConfig> pid(m, "PidConfig", "PID of Sec. 4.1: e_psi -> delta, e_theta -> rp1, e_z -> m0.");
   bind_params(copyable(
       pid.def(py::init<>())
-          .def_readwrite("name", &PidConfig::name, "the preset's name")
-          .def_readwrite("limits", &PidConfig::limits, "the actuator limits the law knows as inputs (the vehicle's)")));
+          .def_readwrite("name", &PidConfig::name, "the preset's name [-]")
+          .def_readwrite("limits", &PidConfig::limits,
+                         "the actuator limits the law knows as inputs (the vehicle's) [kg, m, rad]")));
   py::class_<PidController, Controller, std::shared_ptr<PidController>>(m, "PidController")
-      .def(py::init<PidConfig>(), py::arg("config") = PidConfig{})
-      .def_property_readonly("config", &PidController::config);
+      .def(py::init<PidConfig>(), py::arg_v("config", PidConfig{}, "PidConfig()"))
+      .def_property_readonly("config", &PidController::config,
+                             "its settings [-] (a frozen copy: make a new controller to change them)");
   m.def("bounded_command", &bounded_command, py::arg("command"), py::arg("achieved"), py::arg("limits"),
         "What every built-in controller returns: each input finite and within its range; a non-finite one "
         "replaced by the achieved input (or 0).");

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Trajectory identification of Sec. 5.2 from an identification run file, as `glidetrack identify`.
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "glidetrack/identification/identification_report.h"
 #include "glidetrack/identification/synthetic_log.h"
 #include "glidetrack/model/vehicle_parameters.h"
+#include "glidetrack/util/interrupt.h"
 
 namespace glidetrack::python {
 
@@ -27,7 +29,7 @@ py::dict replay_errors(const ReplayErrors& e) {
 
 py::dict identify_file(const std::string& path, const std::string& out, std::optional<int> threads,
                        std::optional<std::uint64_t> seed, std::optional<int> particles,
-                       std::optional<int> max_iterations) {
+                       std::optional<int> max_iterations, const py::object& progress_callback) {
   const std::string file = resolve_config(path, "identification");
   const IdentificationConfig config = load_identification_config(file);
   IdentificationProblem problem = identification_problem(config);
@@ -53,10 +55,17 @@ py::dict identify_file(const std::string& path, const std::string& out, std::opt
     }
   }
   IdentificationResult result;
+  Progress progress(progress_callback, problem.pso.max_iterations);
   {
+    InterruptScope interruptible;
     py::gil_scoped_release release;
-    result = identify(problem);
+    result = identify(problem, [&progress](const PsoIteration& it) {
+      check_interrupt();  // the replays check it too, before every control step
+      progress.report(std::min<long>(it.iteration, progress.total() - 1));
+    });
   }
+  progress.report(progress.total());
+  progress.raise_if_failed();
   if (!out.empty()) {
     std::filesystem::create_directories(out);
     write_identification_outputs(out, file, problem, result, config.truth ? &*config.truth : nullptr,
@@ -111,10 +120,13 @@ py::dict identify_file(const std::string& path, const std::string& out, std::opt
 void bind_identification(py::module_& m) {
   m.def("identify", &identify_file, py::arg("path"), py::arg("out") = "", py::arg("threads") = py::none(),
         py::arg("seed") = py::none(), py::arg("particles") = py::none(), py::arg("max_iterations") = py::none(),
+        py::arg("progress") = py::none(),
         "PSO identification (Sec. 5.2) of an identification run file, or a shipped one by name (e.g. "
         "'miniglider_synthetic'). threads, seed, particles, max_iterations override the file's pso settings. "
         "Returns {identified: VehicleParams, cost_start, cost_identified, parameters: [...], logs: [...], history}; "
-        "with `out`, writes the files `glidetrack identify --no-plots` writes there.");
+        "with `out`, writes the files `glidetrack identify --no-plots` writes there. progress(done, total), if given, "
+        "gets the swarm iterations done of max_iterations, at most ten times a second and at the end (a swarm that "
+        "stops early ends at done == total too). Ctrl-C stops it (KeyboardInterrupt).");
 }
 
 }  // namespace glidetrack::python

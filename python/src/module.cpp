@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The module, its exceptions and the helpers every area uses.
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 
 #include "bindings.h"
@@ -8,6 +10,8 @@
 #include "glidetrack/io/config_reader.h"
 #include "glidetrack/io/csv_log.h"
 #include "glidetrack/io/shipped_configs.h"
+#include "glidetrack/util/format.h"
+#include "glidetrack/util/interrupt.h"
 #include "glidetrack/version.h"
 
 namespace glidetrack::python {
@@ -28,7 +32,102 @@ void raise_with(PyObject* type, const char* what, const py::dict& attributes) {
   PyErr_SetObject(type, error.ptr());
 }
 
+void on_sigint(int sig) { g_interrupt_signal.store(sig); }
+
+// Every bound class of the module gets the fields repr if it has no repr of its own.
+void give_every_class_a_repr(py::module_& m) {
+  for (auto item : m.attr("__dict__").cast<py::dict>()) {
+    py::handle v = item.second;
+    if (!PyType_Check(v.ptr()) || py::hasattr(v, "__members__")) continue;  // enums have theirs
+    if (!py::detail::get_type_info(reinterpret_cast<PyTypeObject*>(v.ptr()))) continue;  // exceptions
+    if (v.attr("__dict__").contains("__repr__")) continue;
+    py::setattr(v, "__repr__", py::cpp_function([](const py::handle& self) { return fields_repr(self); },
+                                                py::name("__repr__"), py::is_method(v)));
+  }
+}
+
 }  // namespace
+
+py::str fields_repr(const py::handle& self) {
+  const py::handle property = reinterpret_cast<PyObject*>(&PyProperty_Type);
+  const py::tuple mro = py::type::handle_of(self).attr("__mro__");
+  std::vector<std::string> names;
+  for (std::size_t i = mro.size(); i-- > 0;) {
+    for (auto item : mro[i].attr("__dict__").cast<py::dict>()) {
+      const std::string name = py::str(item.first);
+      if (name.empty() || name[0] == '_' || !py::isinstance(item.second, property)) continue;
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  std::string fields;
+  for (const std::string& name : names) {
+    py::object value;
+    try {
+      value = self.attr(name.c_str());
+    } catch (py::error_already_set&) {
+      continue;  // a property that cannot be read now is left out
+    }
+    // Arrays as lists: one line, every digit.
+    if (py::hasattr(value, "tolist") && py::hasattr(value, "shape")) value = value.attr("tolist")();
+    fields += (fields.empty() ? "" : ", ") + name + "=" + std::string(py::repr(value));
+  }
+  return py::str(std::string(py::str(py::type::handle_of(self).attr("__name__"))) + "(" + fields + ")");
+}
+
+void add_note(py::error_already_set& e, const std::string& note) {
+  const py::object value = e.value();
+  if (py::hasattr(value, "add_note")) value.attr("add_note")(note);
+}
+
+std::string simulated_time_note(const std::string& what, double t) {
+  return "in " + what + " at t = " + shortest_decimal(t) + " s of simulated time";
+}
+
+InterruptScope::InterruptScope() {
+  struct sigaction action {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  installed_ = sigaction(SIGINT, &action, &previous_) == 0;
+}
+
+InterruptScope::~InterruptScope() {
+  if (!installed_) return;
+  sigaction(SIGINT, &previous_, nullptr);
+  // A stop the loops did not see (it came after their last check) is Python's to handle.
+  if (g_interrupt_signal.exchange(0) != 0 && !std::uncaught_exceptions()) PyErr_SetInterrupt();
+}
+
+Progress::Progress(py::object callback, long total)
+    : callback_(std::move(callback)), active_(!callback_.is_none()), total_(total) {}
+
+Progress::~Progress() {
+  py::gil_scoped_acquire gil;
+  callback_ = py::object();
+  error_.reset();
+}
+
+void Progress::report(long done) {
+  if (!active_) return;
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!active_ || (done < total_ && now - last_ < std::chrono::milliseconds(100))) return;
+  last_ = now;
+  py::gil_scoped_acquire gil;
+  try {
+    callback_(done, total_);
+  } catch (py::error_already_set& e) {
+    active_ = false;
+    error_ = std::make_unique<py::error_already_set>(std::move(e));
+  }
+}
+
+void Progress::raise_if_failed() {
+  if (error_) {
+    py::error_already_set e = std::move(*error_);
+    error_.reset();
+    throw e;
+  }
+}
 
 std::string resolve_config(const std::string& arg, const std::string& kind) {
   try {
@@ -114,6 +213,8 @@ void bind_errors(py::module_& m) {
       PyErr_SetString(data_error.ptr(), e.what());
     } catch (const LogWriteError& e) {
       PyErr_SetString(log_write_error.ptr(), e.what());
+    } catch (const Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
 }
@@ -124,6 +225,10 @@ PYBIND11_MODULE(_glidetrack, m) {
   namespace py = pybind11;
   namespace gp = glidetrack::python;
   m.doc() = "glidetrack: trajectory tracking for underwater gliding robots (C++17 library)";
+  // Classes, functions and exceptions are glidetrack.X (the package re-exports them), also in
+  // the signatures pybind11 writes as each function is bound.
+  const py::object module_name = m.attr("__name__");
+  m.attr("__name__") = "glidetrack";
   m.attr("__version__") = GLIDETRACK_VERSION_STRING;
   m.def("_set_data_dir", [](const std::string& dir) { gp::data_dir_slot() = dir; },
         "Sets the folder holding config/ (share/glidetrack); done by __init__.py.");
@@ -138,4 +243,6 @@ PYBIND11_MODULE(_glidetrack, m) {
   gp::bind_simulation(m);
   gp::bind_estimation(m);
   gp::bind_identification(m);
+  gp::give_every_class_a_repr(m);
+  m.attr("__name__") = module_name;
 }

@@ -34,7 +34,13 @@ class PyReference : public Reference {
     py::gil_scoped_acquire gil;
     const py::function f = py::get_override(static_cast<const Reference*>(this), "sample");
     if (!f) throw py::type_error("a glidetrack.Reference subclass must define sample(self, t)");
-    return to_sample(f(t));
+    try {
+      return to_sample(f(t));
+    } catch (py::error_already_set& e) {
+      add_note(e, simulated_time_note(std::string(py::str(py::type::of(py::cast(this, py::return_value_policy::reference))
+                                                              .attr("__name__"))) + ".sample()", t));
+      throw;
+    }
   }
   std::string name() const override {
     py::gil_scoped_acquire gil;
@@ -54,6 +60,14 @@ std::string yaml_text(const py::object& spec) {
     throw py::type_error("cannot write " + std::string(py::str(py::type::of(o).attr("__name__"))) + " in a reference");
   });
   return json.attr("dumps")(spec, py::arg("default") = default_fn).cast<std::string>();
+}
+
+// A copy of a reference's parameters as a read-only array: writing to it would change nothing.
+template <class M>
+py::object read_only(const M& value) {
+  py::object array = py::cast(value);
+  array.attr("setflags")(py::arg("write") = false);
+  return array;
 }
 
 SinusoidAxis make_axis(double offset, double rate, double cos_a, double sin_a, double omega, double phase) {
@@ -76,9 +90,9 @@ void bind_references(py::module_& m) {
            }),
            py::arg("P") = Eigen::Vector4d::Zero(), py::arg("P_dot") = Eigen::Vector4d::Zero(),
            py::arg("P_ddot") = Eigen::Vector4d::Zero())
-      .def_readwrite("P", &ReferenceSample::P)
-      .def_readwrite("P_dot", &ReferenceSample::P_dot)
-      .def_readwrite("P_ddot", &ReferenceSample::P_ddot)
+      .def_readwrite("P", &ReferenceSample::P, "P_d = [x_d, y_d, z_d, theta_d] [m, rad]")
+      .def_readwrite("P_dot", &ReferenceSample::P_dot, "its time derivative [m/s, rad/s]")
+      .def_readwrite("P_ddot", &ReferenceSample::P_ddot, "its second time derivative [m/s^2, rad/s^2]")
       .def("__repr__", [](const ReferenceSample& s) {
         return "ReferenceSample(P=" + std::string(py::repr(py::cast(s.P))) + ")";
       }));
@@ -109,20 +123,20 @@ void bind_references(py::module_& m) {
              return std::make_shared<LinearGlide>(LinearGlideParams{p0, v, theta}, name);
            }),
            py::arg("p0"), py::arg("velocity"), py::arg("theta"), py::arg("name") = "linear")
-      .def_property_readonly("p0", [](const LinearGlide& r) { return r.params().p0; })
-      .def_property_readonly("velocity", [](const LinearGlide& r) { return r.params().velocity; })
-      .def_property_readonly("theta", [](const LinearGlide& r) { return r.params().theta; });
+      .def_property_readonly("p0", [](const LinearGlide& r) { return read_only(r.params().p0); }, "position at t = 0 [m], NED (read-only)")
+      .def_property_readonly("velocity", [](const LinearGlide& r) { return read_only(r.params().velocity); }, "velocity [m/s], NED (read-only)")
+      .def_property_readonly("theta", [](const LinearGlide& r) { return r.params().theta; }, "pitch theta_d [rad]");
 
   copyable(py::class_<SinusoidAxis>(m, "SinusoidAxis",
                            "f(t) = offset + rate t + cos_amplitude cos(omega t + phase) + sin_amplitude sin(omega t + phase).")
       .def(py::init(&make_axis), py::arg("offset") = 0.0, py::arg("rate") = 0.0, py::arg("cos") = 0.0,
            py::arg("sin") = 0.0, py::arg("omega") = 0.0, py::arg("phase") = 0.0)
-      .def_readwrite("offset", &SinusoidAxis::offset)
-      .def_readwrite("rate", &SinusoidAxis::rate)
-      .def_readwrite("cos_amplitude", &SinusoidAxis::cos_amplitude)
-      .def_readwrite("sin_amplitude", &SinusoidAxis::sin_amplitude)
-      .def_readwrite("omega", &SinusoidAxis::omega)
-      .def_readwrite("phase", &SinusoidAxis::phase)
+      .def_readwrite("offset", &SinusoidAxis::offset, "value at t = 0 without the sinusoid [m or rad, the component's unit]")
+      .def_readwrite("rate", &SinusoidAxis::rate, "linear rate [m/s or rad/s]")
+      .def_readwrite("cos_amplitude", &SinusoidAxis::cos_amplitude, "amplitude of the cosine [m or rad]")
+      .def_readwrite("sin_amplitude", &SinusoidAxis::sin_amplitude, "amplitude of the sine [m or rad]")
+      .def_readwrite("omega", &SinusoidAxis::omega, "angular frequency [rad/s]")
+      .def_readwrite("phase", &SinusoidAxis::phase, "phase [rad]")
       .def("evaluate", &SinusoidAxis::evaluate, py::arg("t"), "[f, f_dot, f_ddot] at t [s]."));
 
   py::class_<SinusoidalReference, Reference, std::shared_ptr<SinusoidalReference>>(
@@ -134,7 +148,7 @@ void bind_references(py::module_& m) {
       .def_property_readonly("axes", [](const SinusoidalReference& r) {
         const SinusoidAxes& a = r.axes();
         return py::make_tuple(a[0], a[1], a[2], a[3]);
-      });
+      }, "the SinusoidAxis of x, y, z, theta [m, rad] (frozen copies: the reference is immutable)");
 
   py::class_<LissajousReference, Reference, std::shared_ptr<LissajousReference>>(
       m, "LissajousReference", "x_d = x0 + Ax cos(a), y_d = y0 + Ay cos(a) sin(a), a = omega t + phase (Eq. 22).")
@@ -172,9 +186,9 @@ void bind_references(py::module_& m) {
                                  p(k, 0) = r.points()[i].t;
                                  p.block<1, 4>(k, 1) = r.points()[i].P.transpose();
                                }
-                               return p;
-                             })
-      .def_property_readonly("max_abs_theta", &WaypointReference::max_abs_theta);
+                               return read_only(p);
+                             }, "the waypoints, rows [t [s], x, y, z [m], theta [rad]] (read-only)")
+      .def_property_readonly("max_abs_theta", &WaypointReference::max_abs_theta, "largest |theta_d| of the spline [rad]");
 
   m.def("named_reference_names", &named_reference_names,
         "linear_glide, sawtooth (Sec. 4.2), eq21, eq22 (Sec. 5.4), pringle, ellipse.");
