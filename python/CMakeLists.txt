@@ -29,11 +29,19 @@ foreach(f ${GLIDETRACK_PY_FILES})
   add_custom_command(TARGET glidetrack_python POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${GLIDETRACK_PY_PACKAGE_DIR}/${name})
 endforeach()
+# Then the type stubs, __init__.pyi and py.typed, written from the module just built, so they
+# list what it holds (tests/python/test_api_behaviour.py checks them against it).
+set(GLIDETRACK_PY_STUBS ${GLIDETRACK_PY_PACKAGE_DIR}/__init__.pyi ${GLIDETRACK_PY_PACKAGE_DIR}/py.typed)
+add_custom_command(TARGET glidetrack_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py ${PROJECT_BINARY_DIR}/python
+  BYPRODUCTS ${GLIDETRACK_PY_STUBS}
+  COMMENT "Writing the type stubs of the glidetrack module")
 
 set(GLIDETRACK_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
   CACHE STRING "Where the Python package is installed, relative to the prefix")
 install(TARGETS glidetrack_python LIBRARY DESTINATION ${GLIDETRACK_PYTHON_INSTALL_DIR}/glidetrack COMPONENT python)
-install(FILES ${GLIDETRACK_PY_FILES} DESTINATION ${GLIDETRACK_PYTHON_INSTALL_DIR}/glidetrack COMPONENT python)
+install(FILES ${GLIDETRACK_PY_FILES} ${GLIDETRACK_PY_STUBS} DESTINATION ${GLIDETRACK_PYTHON_INSTALL_DIR}/glidetrack COMPONENT python)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/python/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/python
   COMPONENT python FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 

@@ -18,8 +18,36 @@ the build tree. See docs/python.md.
 """
 import os as _os
 
+from . import _api
+from . import _glidetrack as _extension
 from ._glidetrack import *  # noqa: F401,F403
 from ._glidetrack import __version__, _set_data_dir  # noqa: F401
+
+
+def _finish_the_api():
+    # inspect.signature works on every function, method and class (see _api).
+    for name in dir(_extension):
+        if name.startswith("_"):
+            continue
+        obj = getattr(_extension, name)
+        if isinstance(obj, type):
+            _api.add_signatures(obj)
+        elif callable(obj):
+            globals()[name] = _api.wrap_function(obj)
+    # Copies of what an immutable object was built from are frozen: assigning to them raises.
+    _api.freeze_property(GliderModel, "params", VehicleParams,  # noqa: F405
+                         "the model's parameters; the model is immutable, build a new GliderModel")
+    _api.freeze_property(BacksteppingController, "config", BacksteppingConfig,  # noqa: F405
+                         "the controller's settings; build a new BacksteppingController")
+    _api.freeze_property(PidController, "config", PidConfig,  # noqa: F405
+                         "the controller's settings; build a new PidController")
+    _api.freeze_property(SinusoidalReference, "axes", SinusoidAxis,  # noqa: F405
+                         "the reference's axes; build a new SinusoidalReference")
+    _api.freeze_property(CameraFrame, "fixes", TagFix,  # noqa: F405
+                         "the frame's fixes; assign a list of TagFix to fixes instead")
+
+
+_finish_the_api()
 
 
 def _find_data_dir():
