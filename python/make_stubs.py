@@ -99,7 +99,7 @@ def function_lines(name, obj, api, indent="", method=False):
 def property_type(prop):
     doc = getattr(prop.fget, "__doc__", None) or ""
     first = doc.splitlines()[0] if doc else ""
-    m = re.match(r"^\(self: [^)]*\) -> (.*)$", first)
+    m = re.match(r"^\((?:self|arg0): [^)]*\) -> (.*)$", first)
     return annotation(m.group(1)) if m else "Any"
 
 

@@ -26,6 +26,7 @@ from ._glidetrack import __version__, _set_data_dir  # noqa: F401
 
 def _finish_the_api():
     # inspect.signature works on every function, method and class (see _api).
+    _api.OVERRIDABLE = (Controller, Reference)  # noqa: F405
     for name in dir(_extension):
         if name.startswith("_"):
             continue

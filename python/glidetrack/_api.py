@@ -14,6 +14,7 @@
 import copy as _copy
 import functools
 import inspect
+import types
 import weakref
 
 import numpy as np
@@ -152,10 +153,15 @@ def wrap_function(f, module="glidetrack"):
     return function
 
 
+# Classes a Python subclass may override methods of (those with a pybind11 trampoline).
+OVERRIDABLE = ()
+
+
 class _Method:
-    """A method of a bound class. Read from the class, a Python function with the method's
-    signature; read from an instance, the bound C++ method itself (no extra call, and what
-    pybind11 looks for when it checks a Python subclass for an override)."""
+    """A method of a bound class, with the method's signature whether read from the class or
+    from an instance. On an instance of an overridable class (a Controller, a Reference), the
+    bound C++ method itself: pybind11 looks a method up on the instance to find a Python
+    override, and must find the C++ one where there is none."""
 
     def __init__(self, raw, owner):
         self._raw = raw
@@ -175,7 +181,9 @@ class _Method:
     def __get__(self, obj, objtype=None):
         if obj is None:
             return self._function
-        return self._raw.__get__(obj, objtype)
+        if isinstance(obj, OVERRIDABLE):
+            return self._raw.__get__(obj, objtype)
+        return types.MethodType(self._function, obj)
 
     @property
     def __signature__(self):

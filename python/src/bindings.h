@@ -63,7 +63,8 @@ Class& copyable(Class& cls) {
 /// (util/interrupt.h), which they check before every control step, from any thread, with the
 /// GIL released or not; the call then raises KeyboardInterrupt (bind_errors translates
 /// Interrupted). Python's own handler is back once the call returns, and a SIGINT that came too
-/// late for the loops to see is handed to it.
+/// late for the loops to see is handed to it. Made with the GIL held; does nothing off the main
+/// thread or when the program has a SIGINT handler of its own.
 class InterruptScope {
  public:
   InterruptScope();

@@ -84,6 +84,13 @@ std::string simulated_time_note(const std::string& what, double t) {
 }
 
 InterruptScope::InterruptScope() {
+  // Only where Ctrl-C would raise KeyboardInterrupt anyway: on the main thread, with Python's
+  // default handler (not one of the program's own, nor SIG_IGN).
+  const py::module_ threading = py::module_::import("threading");
+  const py::module_ signal = py::module_::import("signal");
+  if (!threading.attr("current_thread")().is(threading.attr("main_thread")()) ||
+      !signal.attr("getsignal")(SIGINT).is(signal.attr("default_int_handler")))
+    return;
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
