@@ -172,6 +172,7 @@ def test_inspect_reads_the_signature_of_every_public_callable():
     assert repr(sig.parameters["settings"].default) == "TrackingRunSettings()"
     assert list(inspect.signature(gt.SimulationSettings).parameters)[:2] == ["duration", "dt"]
     assert list(inspect.signature(gt.GliderModel.derivative).parameters) == ["self", "x", "u", "current"]
+    assert list(inspect.signature(gt.GliderModel().derivative).parameters) == ["x", "u", "current"]
     assert str(inspect.signature(gt.simulate)) == "(*args, **kwargs)" and "Overloaded" in gt.simulate.__doc__
 
 
