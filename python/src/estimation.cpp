@@ -157,7 +157,14 @@ void bind_estimation(py::module_& m) {
       .def_property_readonly("stale", &EstimatorHealth::stale, "dead reckoning, or the IMU or depth is stale [-]");
   py::class_<Estimate>(m, "Estimate")
       .def_readonly("t", &Estimate::t, "time of the estimate [s]")
-      .def_property_readonly("x", [](const Estimate& e) { return e.x.x; }, "the 12-state estimate [m, rad, m/s, rad/s] in STATE_NAMES order")
+      .def_property_readonly(
+          "x",
+          [](const Estimate& e) {
+            py::object x = py::cast(e.x.x);
+            x.attr("setflags")(py::arg("write") = false);  // a copy: writing to it would change nothing
+            return x;
+          },
+          "the 12-state estimate [m, rad, m/s, rad/s] in STATE_NAMES order (read-only)")
       .def_readonly("sigma", &Estimate::sigma, "filter std. dev. of x, y, z [m], psi [rad]")
       .def_readonly("current_I", &Estimate::current_I, "estimated water current [m/s] (MODEL_EKF; else 0)")
       .def_readonly("health", &Estimate::health, "the estimator's health flags this cycle [-]");

@@ -21,12 +21,11 @@ namespace glidetrack::python {
 
 namespace {
 
-/// One run as Python sees it: the log by column (and its rows, for to_csv), how the run ended,
-/// and the tracking metrics (None for an open-loop run).
+/// One run as Python sees it: the log by column, how the run ended, and the tracking metrics
+/// (None for an open-loop run).
 struct Run {
   py::dict log;
   std::vector<std::string> columns;
-  std::vector<double> rows;
   SimulationResult result;
   py::object metrics = py::none();
 };
@@ -54,16 +53,18 @@ Run tracking_run(const GliderModel& plant, Controller& controller, const Referen
   validate(settings.sim);
   Progress progress(progress_callback, control_periods(settings.sim) + 1);
   const SteppedReference stepped(reference, settings.sim.control_period, progress);
-  Run out;
+  std::vector<double> rows;
   TrackingResult r;
   {
     InterruptScope interruptible;
-    r = run_tracking(plant, controller, progress.active() ? stepped : reference, settings, out.rows);
+    const Reference& sampled = progress.active() ? static_cast<const Reference&>(stepped) : reference;
+    r = run_tracking(plant, controller, sampled, settings, rows);
   }
   progress.report(progress.total());
   progress.raise_if_failed();
+  Run out;
   out.columns = tracking_log_columns(settings.sim.limits);
-  out.log = columns_dict(out.columns, out.rows);
+  out.log = columns_dict(out.columns, rows);
   out.result = r.run;
   out.metrics = py::cast(r.metrics);
   return out;
@@ -76,8 +77,9 @@ Run open_loop(const GliderModel& model, const std::vector<ScheduleRow>& inputs, 
   LogLayout layout;
   const BaseColumns base = BaseColumns::add(layout, settings.limits);
   LogRow row(layout);
+  std::vector<double> rows;
+  rows.reserve(static_cast<std::size_t>(control_periods(settings) + 1) * layout.size());
   Run out;
-  out.rows.reserve(static_cast<std::size_t>(control_periods(settings) + 1) * layout.size());
   Progress progress(progress_callback, control_periods(settings) + 1);
   {
     InterruptScope interruptible;
@@ -85,14 +87,14 @@ Run open_loop(const GliderModel& model, const std::vector<ScheduleRow>& inputs, 
         model, settings, x0, u0, [&](double t, const Vector12&, const Input&) { return cursor.at(t); },
         [&](double t, const Vector12& x, const Input& achieved, const Input& cmd) {
           base.fill(row.data(), t, x, achieved, cmd);
-          out.rows.insert(out.rows.end(), row.data(), row.data() + row.size());
-          progress.report(static_cast<long>(out.rows.size() / row.size()));
+          rows.insert(rows.end(), row.data(), row.data() + row.size());
+          progress.report(static_cast<long>(rows.size() / row.size()));
         });
   }
   progress.report(progress.total());
   progress.raise_if_failed();
   out.columns = layout.names();
-  out.log = columns_dict(out.columns, out.rows);
+  out.log = columns_dict(out.columns, rows);
   return out;
 }
 
@@ -139,11 +141,22 @@ py::object run_and_report(const StudyFile& study, const std::string& out, int th
   return to_python(report.results);
 }
 
-// Run.to_csv: the rows through the library's log writer, so the file is the CLI's log.csv.
+// Run.to_csv: the log's columns as they are now, row by row through the library's log writer,
+// so that the file is the CLI's log.csv.
 void write_run_csv(const Run& r, const std::string& path) {
+  std::vector<py::array_t<double, py::array::forcecast>> columns;
+  for (const std::string& c : r.columns) {
+    columns.push_back(py::array_t<double, py::array::forcecast>::ensure(r.log[py::str(c)]));
+    if (!columns.back() || columns.back().ndim() != 1 || columns.back().shape(0) != columns.front().shape(0))
+      throw py::value_error("Run.to_csv: log column '" + c + "' is not a 1-D array as long as the others");
+  }
   CsvLog log(path, r.columns);
-  const std::size_t n = r.columns.size();
-  for (std::size_t i = 0; n > 0 && i + n <= r.rows.size(); i += n) log.write_row(r.rows.data() + i, n);
+  std::vector<double> row(columns.size());
+  const py::ssize_t rows = columns.empty() ? 0 : columns.front().shape(0);
+  for (py::ssize_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < columns.size(); ++j) row[j] = columns[j].at(i);
+    log.write_row(row.data(), row.size());
+  }
   log.close();
 }
 
@@ -235,8 +248,9 @@ void bind_simulation(py::module_& m) {
         return py::module_::import("numpy").attr("stack")(cols, py::arg("axis") = 1);
       })
       .def("to_csv", &write_run_csv, py::arg("path"),
-           "Writes the log as the CLI's log.csv (same columns, same numbers, byte for byte), which `glidetrack "
-           "plot` reads. LogWriteError if the file cannot be written.")
+           "Writes the log as the CLI's log.csv (same columns, same number format: byte for byte the CLI's file "
+           "of the same run), which `glidetrack plot` reads; a column changed in `log` is written as it now is. "
+           "LogWriteError if the file cannot be written.")
       .def("__repr__", [](const Run& r) {
         std::string out = "Run(completed=" + std::string(r.result.reason == StopReason::kCompleted ? "True" : "False");
         out += ", t_end=" + std::string(py::repr(py::float_(r.result.t_end)));

@@ -19,6 +19,7 @@ import traceback
 import numpy as np
 import pytest
 
+from conftest import read_csv
 import glidetrack as gt
 
 
@@ -376,8 +377,13 @@ def test_an_exception_of_a_progress_callback_is_raised(model):
 
 def test_to_csv_writes_the_cli_s_log_byte_for_byte(run_cli, tmp_path):
     run_cli("simulate", "straight_glide", "--out", tmp_path / "cli", "--quiet")
-    gt.simulate("straight_glide").to_csv(str(tmp_path / "py.csv"))
+    run = gt.simulate("straight_glide")
+    run.to_csv(str(tmp_path / "py.csv"))
     assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli" / "log.csv").read_bytes()
+    # A column changed in the log is written as it now is
+    run.log["z"][0] = 1.5
+    run.to_csv(str(tmp_path / "changed.csv"))
+    assert read_csv(tmp_path / "changed.csv")["z"][0] == 1.5
 
 
 def test_to_csv_of_a_tracking_run_is_the_study_s_log(run_cli, tmp_path):
