@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The Python module `glidetrack` (pybind11, numpy), for the system Python 3 (/usr/bin/python3 on
-# Debian 12). It is a package folder: glidetrack/__init__.py and the extension _glidetrack.
+# Debian 12). It is a package folder: glidetrack/__init__.py, _api.py, the extension _glidetrack
+# and its type stubs (__init__.pyi, py.typed).
 #   build tree: <build>/python/glidetrack/      (PYTHONPATH=<build>/python)
 #   install:    <prefix>/lib/python3.<minor>/dist-packages/glidetrack/
 # /usr/bin/python3 searches lib/python3.<minor>/dist-packages under /usr and /usr/local; for any
