@@ -164,6 +164,13 @@ std::filesystem::path prepare_output_dir(const std::string& dir, const std::stri
   if (!writable_directory(p))
     throw CLI::ValidationError(option, "expected a writable directory, got '" + dir + "' (" +
                                            std::strerror(errno) + ")");
+  // Every command writes DIR/run.json as it ends: a FIFO or a directory there is refused now,
+  // not after the run.
+  try {
+    check_output_path((p / "run.json").string());
+  } catch (const OutputPathError& e) {
+    throw CLI::ValidationError(option, e.what());
+  }
   return p;
 }
 

@@ -65,10 +65,15 @@ const char* not_writable_kind(mode_t mode) {
 OutputPathError::OutputPathError(const std::string& path, const std::string& reason)
     : std::runtime_error("cannot create '" + path + "': " + reason), path_(path) {}
 
-int open_output_file(const std::string& path) {
+void check_output_path(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0)
     if (const char* kind = not_writable_kind(st.st_mode)) throw OutputPathError(path, std::string("it is ") + kind);
+}
+
+int open_output_file(const std::string& path) {
+  check_output_path(path);
+  struct stat st {};
   // O_NONBLOCK: a FIFO put there meanwhile fails at once (ENXIO) instead of waiting for a reader.
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
   if (fd < 0) {

@@ -153,6 +153,11 @@ class OutputPathError : public std::runtime_error {
 /// Other failures to open raise LogWriteError. Returns the descriptor (O_CLOEXEC).
 int open_output_file(const std::string& path);
 
+/// The check of open_output_file() without opening: raises OutputPathError if `path` holds a
+/// FIFO, a socket, a block device or a directory; a missing path or a file passes. For outputs
+/// written at the end of a run, checked before it starts.
+void check_output_path(const std::string& path);
+
 /// open_output_file() as a stdio stream for writing text (event files); std::runtime_error if
 /// the stream cannot be made.
 std::FILE* open_output_stream(const std::string& path);
