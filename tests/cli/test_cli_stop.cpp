@@ -14,7 +14,9 @@
 
 #include <chrono>
 #include <fcntl.h>
+#include <fstream>
 #include <regex>
+#include <string>
 #include <thread>
 
 #include "cli_run.h"
@@ -67,6 +69,23 @@ class Cli {
     }
   }
   void signal_it(int sig) { kill(pid_, sig); }
+  /// Waits (bounded) until the process catches `sig` (its handler installed: the SigCgt mask of
+  /// /proc/PID/status), so a signal sent then cannot end it by the default action instead.
+  bool wait_until_catching(int sig, double timeout_s) const {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const std::string status = "/proc/" + std::to_string(pid_) + "/status";
+    while (std::chrono::steady_clock::now() < end) {
+      std::ifstream in(status);
+      std::string line;
+      while (std::getline(in, line))
+        if (line.rfind("SigCgt:", 0) == 0) {
+          const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+          if (mask & (1ULL << (sig - 1))) return true;
+        }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
   /// Exit code (128 + N for signal N), or -1 if still running after the hang guard.
   int wait(double hang_guard_s) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(hang_guard_s);
@@ -262,6 +281,7 @@ TEST(CliStop, SigtermEndsFeasibilityWithinASecond) {
   // Given a check of 10^6 samples (an equilibrium solve each: seconds of work),
   TempDir dir;
   Cli cli({"feasibility", "--reference", "eq21", "--duration", "1000000", "--step", "1"}, dir.path());
+  ASSERT_TRUE(cli.wait_until_catching(SIGTERM, 60.0 * time_scale())) << cli.err();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   // when SIGTERM arrives, then the check stops at its next poll with exit 143, having
   // handled the signal (its message), well before it would have finished.
