@@ -178,6 +178,15 @@ if(GLIDETRACK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test executable per folder under tests/, so each area builds and runs on its own.
+  # The tests' own code is compiled at -O1 in the optimized native builds: gtest's and Eigen's
+  # templates then take about a fifth less compile time than at -O3 (docs/performance.md,
+  # "Build"), and what the tests check (the library, the CLI) is built as it ships. On x86-64 the numbers are the same at any level (no
+  # reassociation, and no fused multiply-add to contract into). The aarch64 build keeps one
+  # level throughout: there -O2 and above contract a*b+c into an FMA and -O1 does not.
+  set(GLIDETRACK_TEST_OPTIMIZATION "")
+  if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    set(GLIDETRACK_TEST_OPTIMIZATION $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+  endif()
   file(GLOB GLIDETRACK_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*)
   foreach(dir ${GLIDETRACK_TEST_DIRS})
     if(IS_DIRECTORY ${dir})
@@ -187,7 +196,7 @@ if(GLIDETRACK_BUILD_TESTS)
         add_executable(test_${area} ${area_sources})
         target_include_directories(test_${area} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
         target_link_libraries(test_${area} PRIVATE glidetrack::glidetrack yaml-cpp Boost::headers GTest::gtest GTest::gtest_main Threads::Threads)
-        target_compile_options(test_${area} PRIVATE ${GLIDETRACK_WARNINGS})
+        target_compile_options(test_${area} PRIVATE ${GLIDETRACK_WARNINGS} ${GLIDETRACK_TEST_OPTIMIZATION})
         target_compile_definitions(test_${area} PRIVATE
           GLIDETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
           GLIDETRACK_CLI="$<TARGET_FILE:glidetrack_cli>")

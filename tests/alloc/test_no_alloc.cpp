@@ -55,6 +55,8 @@ TEST(NoAllocation, CounterSeesAllocations) {
   // Given the counting operator new, when a vector is allocated, then the counter moves
   const long before = allocations();
   auto* v = new std::vector<double>(100);
+  // The pointer escapes: a new-expression whose result nobody sees may be elided (-O1 does).
+  asm volatile("" : : "g"(v) : "memory");
   const long after = allocations();
   delete v;
   EXPECT_GE(after - before, 2);

@@ -18,6 +18,8 @@ TEST(EstimatorAllocation, CounterSeesAnAllocation) {
   // The counter itself works: a vector that grows allocates.
   AllocationCounter c;
   std::vector<int>* v = new std::vector<int>(100);
+  // The pointer escapes: a new-expression whose result nobody sees may be elided (-O1 does).
+  asm volatile("" : : "g"(v) : "memory");
   delete v;
   EXPECT_GE(c.count(), 2);
 }

@@ -42,6 +42,12 @@ inline void* counted_aligned_alloc(std::size_t n, std::align_val_t al) {
 
 }  // namespace glidetrack::test
 
+// The replaced operators allocate with malloc and free with free. Where one is inlined into
+// the other (-O1 and above), GCC takes the pair for new against free and warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) { return glidetrack::test::counted_alloc(n); }
 void* operator new[](std::size_t n) { return glidetrack::test::counted_alloc(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
@@ -62,3 +68,6 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
