@@ -3,6 +3,7 @@
 // Python module resolve them: a file as given, a bare name in the data folder, and a message
 // that says why anything else names no file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,9 +18,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A data folder holding config/studies/{paper_simulation,paper_experiment}.yaml.
+// A data folder holding config/studies/{paper_simulation,paper_experiment}.yaml, of this test
+// and process alone: ctest runs the tests of this file side by side.
 struct DataFolder {
-  fs::path root = fs::path(::testing::TempDir()) / "glidetrack_shipped_configs";
+  fs::path root = fs::path(::testing::TempDir()) /
+                  ("glidetrack_shipped_configs_" + std::to_string(::getpid()) + "_" +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   DataFolder() {
     fs::remove_all(root);
     fs::create_directories(root / "config" / "studies");
