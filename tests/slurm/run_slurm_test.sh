@@ -291,30 +291,32 @@ done
 log "a: the merged report is the serial run's, $files files byte for byte (run.json aside)"
 
 # ---- b. a shard missing ------------------------------------------------------------------------
-set +e
-err=$(cd "$run" && timeout 60 glidetrack benchmark-merge out/shards/1 out/shards/2 out/shards/4 --quiet --out missing 2>&1)
-rc=$?
-set -e
-[ "$rc" -eq 2 ] || fail "b: a merge without shard 3 exited $rc, not 2: $err"
-case "$err" in
-  *"expected all $shards shards, shard 3/$shards is missing"*) ;;
-  *) fail "b: the merge without shard 3 did not name it: $err" ;;
-esac
-[ ! -e "$run/missing/summary.md" ] || fail "b: the merge without shard 3 wrote a report"
+# merge_refused WHAT EXPECT OUT SHARD_DIR...: benchmark-merge of the shard directories (relative
+# to $run) must exit 2 with EXPECT in its message and write no report to OUT.
+merge_refused() {
+  local what=$1 expect=$2 out=$3
+  shift 3
+  set +e
+  err=$(cd "$run" && timeout 60 glidetrack benchmark-merge "$@" --quiet --out "$out" 2>&1)
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "$what exited $rc, not 2: $err"
+  case "$err" in
+    *"$expect"*) ;;
+    *) fail "$what was refused without saying '$expect': $err" ;;
+  esac
+  [ ! -e "$run/$out/summary.md" ] || fail "$what wrote a report"
+}
+merge_refused "b: a merge without shard 3" "expected all $shards shards, shard 3/$shards is missing" missing \
+  out/shards/1 out/shards/2 out/shards/4
 log "b: without shard 3 the merge exits 2: $err"
 # A task stopped mid-run leaves its directory without a shard.json.
 rm -rf "$run/stopped"
 mkdir -p "$run/stopped/3"
 cp -r "$run/out/shards/1" "$run/out/shards/2" "$run/out/shards/4" "$run/stopped/"
-set +e
-err=$(cd "$run" && timeout 60 glidetrack benchmark-merge stopped/* --quiet --out missing 2>&1)
-rc=$?
-set -e
-[ "$rc" -eq 2 ] || fail "b: a merge with shard 3's directory empty exited $rc, not 2: $err"
-case "$err" in
-  *"stopped/3/shard.json: (top level): expected a shard file, got a path that does not exist"*) ;;
-  *) fail "b: the merge with shard 3's directory empty did not name its shard.json: $err" ;;
-esac
+merge_refused "b: a merge with shard 3's directory empty" \
+  "stopped/3/shard.json: (top level): expected a shard file, got a path that does not exist" missing \
+  stopped/1 stopped/2 stopped/3 stopped/4
 log "b: with shard 3's directory empty the merge exits 2: $err"
 
 # ---- c. a shard of another seed, split or benchmark file ----------------------------------------
@@ -328,16 +330,7 @@ foreign() {
   cp -r "$run/out/shards/1" "$run/out/shards/2" "$run/out/shards/4" "$run/foreign/"
   (cd "$run" && timeout 60 glidetrack benchmark "$@" --shard "3/$shards" --threads 1 --quiet --out foreign/3) ||
     fail "c: the shard of $name failed"
-  set +e
-  err=$(cd "$run" && timeout 60 glidetrack benchmark-merge foreign/* --quiet --out foreign_merged 2>&1)
-  rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || fail "c: a shard of $name merged with exit $rc, not 2: $err"
-  case "$err" in
-    *"$expect"*) ;;
-    *) fail "c: a shard of $name was refused without naming '$expect': $err" ;;
-  esac
-  [ ! -e "$run/foreign_merged/summary.md" ] || fail "c: a merge with a shard of $name wrote a report"
+  merge_refused "c: a merge with a shard of $name" "$expect" foreign_merged foreign/1 foreign/2 foreign/3 foreign/4
   log "c: a shard of $name is refused: $err"
 }
 foreign "another seed" "expected the seed 2002" tracking.yaml --split test --seed 77
