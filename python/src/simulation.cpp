@@ -3,7 +3,6 @@
 // every kind (study) and a simulation study read for its parts (load_study). Logs come back as
 // {CSV column name: numpy array}, the same numbers the CLI writes to log.csv.
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -30,35 +29,17 @@ struct Run {
   py::object metrics = py::none();
 };
 
-// The reference of a tracking run as the run samples it, once per control step: reports the
-// steps done to `progress` and forwards every sample unchanged.
-class SteppedReference final : public Reference {
- public:
-  SteppedReference(const Reference& inner, double period, Progress& progress)
-      : inner_(inner), period_(period), progress_(progress) {}
-  ReferenceSample sample(double t) const override {
-    progress_.report(std::lround(t / period_));
-    return inner_.sample(t);
-  }
-  std::string name() const override { return inner_.name(); }
-
- private:
-  const Reference& inner_;
-  double period_;
-  Progress& progress_;
-};
-
 Run tracking_run(const GliderModel& plant, Controller& controller, const Reference& reference,
                  const TrackingRunSettings& settings, const py::object& progress_callback) {
   validate(settings.sim);
   Progress progress(progress_callback, control_periods(settings.sim) + 1);
-  const SteppedReference stepped(reference, settings.sim.control_period, progress);
   std::vector<double> rows;
   TrackingResult r;
   {
     InterruptScope interruptible;
-    const Reference& sampled = progress.active() ? static_cast<const Reference&>(stepped) : reference;
-    r = run_tracking(plant, controller, sampled, settings, rows);
+    r = run_tracking(plant, controller, reference, settings, rows,
+                     progress.active() ? std::function<void(long)>([&progress](long n) { progress.report(n); })
+                                       : nullptr);
   }
   progress.report(progress.total());
   progress.raise_if_failed();

@@ -114,12 +114,15 @@ TrackingResult run_tracking(const GliderModel& plant, Controller& controller, co
 }
 
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
-                            const TrackingRunSettings& settings, std::vector<double>& rows) {
+                            const TrackingRunSettings& settings, std::vector<double>& rows,
+                            const std::function<void(long rows)>& on_row) {
   const std::size_t columns = tracking_log_columns(settings.sim.limits).size();
   rows.clear();
   rows.reserve(static_cast<std::size_t>(control_periods(settings.sim) + 1) * columns);
-  return track(plant, controller, reference, settings, true,
-               [&](const LogRow& row) { rows.insert(rows.end(), row.data(), row.data() + row.size()); });
+  return track(plant, controller, reference, settings, true, [&](const LogRow& row) {
+    rows.insert(rows.end(), row.data(), row.data() + row.size());
+    if (on_row) on_row(static_cast<long>(rows.size() / columns));
+  });
 }
 
 }  // namespace glidetrack

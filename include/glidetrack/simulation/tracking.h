@@ -4,6 +4,7 @@
 // values (Table 2).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,10 @@ TrackingResult run_tracking(const GliderModel& plant, Controller& controller, co
 /// The same run with its log kept in memory: `rows` is replaced by the log's rows, one after
 /// the other, each of tracking_log_columns().size() values (row-major), exactly the numbers
 /// the CSV log holds. Room for the whole run is reserved first, so the loop allocates nothing.
+/// `on_row`, if given, is called after each row is kept with the number of rows so far (a
+/// progress report; of control_periods(settings.sim) + 1 for a run that completes).
 TrackingResult run_tracking(const GliderModel& plant, Controller& controller, const Reference& reference,
-                            const TrackingRunSettings& settings, std::vector<double>& rows);
+                            const TrackingRunSettings& settings, std::vector<double>& rows,
+                            const std::function<void(long rows)>& on_row = nullptr);
 
 }  // namespace glidetrack
