@@ -112,7 +112,7 @@ done
 if grep -q '^./usr/share/man/man1/' "$work/runtime.list" || [ "${GLIDETRACK_EXPECT_MAN_PAGES:-0}" = 1 ]; then
   if [ "$arch" = amd64 ]; then help_of() { "$work/unpacked/glidetrack/usr/bin/glidetrack" --help; }
   else help_of() { "$(command -v qemu-aarch64 || command -v qemu-aarch64-static)" -L / "$work/unpacked/glidetrack/usr/bin/glidetrack" --help; }; fi
-  pages=(glidetrack $(help_of | awk '$0 == "Subcommands:" { on = 1; next } on && $0 == "" { exit } on && /^  [a-z]/ { print "glidetrack-" $1 }'))
+  pages=(glidetrack $(help_of | awk 'done { next } $0 == "Subcommands:" { on = 1; next } on && $0 == "" { done = 1; next } on && /^  [a-z]/ { print "glidetrack-" $1 }'))
   [ ${#pages[@]} -gt 10 ] || fail "the packaged glidetrack --help lists no commands"
   for page in "${pages[@]}"; do
     grep -qxF "./usr/share/man/man1/$page.1.gz" "$work/runtime.list" || fail "$deb has no manual page $page.1.gz"

@@ -30,8 +30,8 @@ offered() {
   _glidetrack
   printf '%s\n' "${COMPREPLY[@]}" | sed '/^$/d' | sort -u
 }
-section() {  # the lines of a --help section
-  awk -v s="$1" '$0 == s { on = 1; next } on && $0 == "" { exit } on { print }'
+section() {  # the lines of a --help section; reads to the end, so the writer never gets SIGPIPE
+  awk -v s="$1" 'done { next } $0 == s { on = 1; next } on && $0 == "" { done = 1; next } on { print }'
 }
 
 # 1. Commands.
